@@ -228,16 +228,22 @@ static int rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_re
     return phf_isfinite(*turn_rate);
 }
 
+int phf_uav_rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,
+                            phf_real *uav_speed, phf_real *turn_rate)
+{
+    phf_real a, b;
+    return rates_unchecked(slot, speed, kappa, dkappa, &a, &b, uav_speed, turn_rate);
+}
+
 phf_status phf_uav_rates(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,
                          phf_real *uav_speed, phf_real *turn_rate)
 {
-    phf_real a, b;
     if (!uav_speed || !turn_rate) return PHF_E_NULL;
     if (!phf_v2_isfinite(slot) || !phf_isfinite(speed) || !phf_isfinite(kappa) || !phf_isfinite(dkappa))
         return PHF_E_NONFINITE;
     if (!(speed > PHF_R(0.0))) return PHF_E_BAD_ARG;
-    return rates_unchecked(slot, speed, kappa, dkappa, &a, &b, uav_speed, turn_rate) ? PHF_OK
-                                                                                       : PHF_E_DEGENERATE;
+    return phf_uav_rates_unchecked(slot, speed, kappa, dkappa, uav_speed, turn_rate) ? PHF_OK
+                                                                                     : PHF_E_DEGENERATE;
 }
 
 phf_status phf_uav_state_exact(phf_vec2 slot, phf_real speed, const phf_centre_state *c,

@@ -10,4 +10,10 @@
  * (<= 0 inside the limits) and which limit (a phf_formation_limit). */
 phf_real phf_uav_excess(const phf_uav_limits *lim, phf_real speed, phf_real turn_rate, int *limit);
 
+/* phf_uav_rates without the argument checks (slot and speed validated,
+ * speed > 0): 1 with the UAV's speed (m/s) and exact turn rate (rad/s), 0
+ * where they are not defined (Q <= 0) or not finite. */
+int phf_uav_rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,
+                            phf_real *uav_speed, phf_real *turn_rate);
+
 #endif

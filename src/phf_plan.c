@@ -34,6 +34,7 @@
 #include <string.h>
 #include "phf/phf_plan.h"
 #include "phf_internal_formation.h"
+#include "phf_internal_plan.h"
 #include "phf_internal_ph.h"
 
 #define PENALTY PHF_R(1000.0)
@@ -44,10 +45,9 @@
 #define M_LO PHF_R(0.25)
 #define M_HI PHF_R(1.6)
 #define CHI_SPAN (PHF_PI / PHF_R(4.0))
-/* Relative tightening of curvature, speed and turn-rate limits inside the
- * optimiser, and the extra clearance (km) asked of the sampled path, so that
- * the optimum also passes the exact checks between samples. */
-#define MARGIN PHF_R(0.01)
+/* The extra clearance (km) asked of the sampled path, so that the optimum
+ * also passes the exact checks between samples (limits: PHF_PLAN_MARGIN). */
+#define MARGIN PHF_PLAN_MARGIN
 #define CLEARANCE_MARGIN PHF_R(0.02)
 /* Work limits of the certified checks. */
 #define CHECK_DEPTH 20
@@ -330,175 +330,6 @@ static phf_status build_segments(phf_plan_scratch *x)
     return PHF_OK;
 }
 
-/* Sampled, graded violations and the per-UAV radar cost of one segment. */
-typedef struct sample_sums {
-    phf_real violation;   /* sum of normalised violations */
-    int violated;
-    phf_real radar;       /* 1/km^3 */
-} sample_sums;
-
-static int radar_near(const phf_ph5 *seg, const phf_radar *rd, phf_real reach)
-{
-    phf_real xmin = seg->p[0].x, xmax = xmin, ymin = seg->p[0].y, ymax = ymin, dx, dy;
-    int i;
-    for (i = 1; i < 6; ++i) {
-        xmin = phf_min(xmin, seg->p[i].x); xmax = phf_max(xmax, seg->p[i].x);
-        ymin = phf_min(ymin, seg->p[i].y); ymax = phf_max(ymax, seg->p[i].y);
-    }
-    dx = phf_max(phf_max(xmin - rd->center.x, rd->center.x - xmax), PHF_R(0.0));
-    dy = phf_max(phf_max(ymin - rd->center.y, rd->center.y - ymax), PHF_R(0.0));
-    return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
-}
-
-static void tightened(const phf_uav_limits *in, phf_uav_limits *out)
-{
-    out->speed_min = in->speed_min * (PHF_R(1.0) + MARGIN * PHF_R(0.5));
-    out->speed_max = in->speed_max * (PHF_R(1.0) - MARGIN * PHF_R(0.5));
-    out->turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - MARGIN);
-}
-
-/* Certified screen of one segment from its Bernstein coefficients (no
- * sampling): |kappa| <= 2 max|N_i| / (min sigma_j)^2 and
- * |kappa'| <= 2 (max|N'| max sigma + 2 max|N| max|sigma'|) / (min sigma)^4;
- * with Q convex in kappa, every UAV's speed range and turn rate follow.
- * Returns 1 when every sampled limit is surely met, so the samples would
- * add no penalty and can be skipped. */
-static phf_real max_abs(const phf_real *c, int n)
-{
-    phf_real m = PHF_R(0.0);
-    int i;
-    for (i = 0; i < n; ++i) m = phf_max(m, phf_fabs(c[i]));
-    return m;
-}
-
-static int surely_within_limits(const phf_plan_scratch *x, const phf_ph5 *seg, phf_real kappa_lim,
-                                const phf_uav_limits *lim)
-{
-    const phf_formation *f = &x->sc->formation;
-    phf_real smin = seg->sigma[0], smax = seg->sigma[0], dn[2], ds[4];
-    phf_real nmax, dnmax, dsmax, k, kp;
-    int i, u;
-    for (i = 1; i < 5; ++i) { smin = phf_min(smin, seg->sigma[i]); smax = phf_max(smax, seg->sigma[i]); }
-    if (!(smin > PHF_R(0.0))) return 0;
-    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (seg->knum[i + 1] - seg->knum[i]);
-    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * (seg->sigma[i + 1] - seg->sigma[i]);
-    nmax = max_abs(seg->knum, 3); dnmax = max_abs(dn, 2); dsmax = max_abs(ds, 4);
-    k = PHF_R(2.0) * nmax / (smin * smin);
-    kp = PHF_R(2.0) * (dnmax * smax + PHF_R(2.0) * nmax * dsmax) / (smin * smin * smin * smin);
-    if (!(k <= kappa_lim)) return 0;
-    for (u = 0; u < f->n_slots; ++u) {
-        phf_vec2 sl = f->slot[u];
-        phf_real r2 = sl.x * sl.x + sl.y * sl.y;
-        phf_real qp = PHF_R(1.0) - PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(+k) */
-        phf_real qm = PHF_R(1.0) + PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(-k) */
-        phf_real qmax = phf_max(qp, qm), qmin = phf_min(qp, qm);
-        phf_real turn;
-        if (r2 > PHF_R(0.0) && phf_fabs(sl.y / r2) <= k)                   /* vertex inside [-k, k] */
-            qmin = PHF_R(1.0) - sl.y * sl.y / r2;
-        if (!(qmin > PHF_R(0.0))) return 0;
-        turn = f->speed * (k + phf_fabs(sl.x) * kp / qmin) / PHF_R(1000.0);
-        if (!(f->speed * phf_sqrt(qmin) >= lim[u].speed_min) || !(f->speed * phf_sqrt(qmax) <= lim[u].speed_max) ||
-            !(turn <= lim[u].turn_rate_max))
-            return 0;
-    }
-    return 1;
-}
-
-/* The screen on the segment, else on its halves, else on its quarters
- * (subdivision tightens the coefficient bounds); 1 when every piece passes. */
-static int surely_within_limits_split(const phf_plan_scratch *x, const phf_ph5 *seg, phf_real kappa_lim,
-                                      const phf_uav_limits *lim)
-{
-    phf_ph5 half[2], quarter[2];
-    int h, q;
-    if (surely_within_limits(x, seg, kappa_lim, lim)) return 1;
-    if (phf_ph5_split(seg, PHF_R(0.5), &half[0], &half[1]) != PHF_OK) return 0;
-    for (h = 0; h < 2; ++h) {
-        if (surely_within_limits(x, &half[h], kappa_lim, lim)) continue;
-        if (phf_ph5_split(&half[h], PHF_R(0.5), &quarter[0], &quarter[1]) != PHF_OK) return 0;
-        for (q = 0; q < 2; ++q)
-            if (!surely_within_limits(x, &quarter[q], kappa_lim, lim)) return 0;
-    }
-    return 1;
-}
-
-static void add_violation(sample_sums *out, phf_real v)
-{
-    out->violated = 1;
-    out->violation += v;
-}
-
-/* Is some radar of near[] within its radius + r (km) of the centre at c? */
-static int radar_in_reach(const phf_threat_map *map, const int *near, int n_near, phf_vec2 c, phf_real r)
-{
-    int q;
-    for (q = 0; q < n_near; ++q) {
-        const phf_radar *rd = &map->radar[near[q]];
-        phf_vec2 d = phf_v2_sub(c, rd->center);
-        phf_real reach = rd->radius + r;
-        if (phf_v2_dot(d, d) < reach * reach) return 1;
-    }
-    return 0;
-}
-
-static void sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, sample_sums *out)
-{
-    const phf_formation *f = &x->sc->formation;
-    const phf_threat_map *map = &x->sc->map;
-    int np = x->np_seg, j, u, q;
-    int near[PHF_MAX_RADARS], n_near = 0, check_limits;
-    phf_real kappa_lim = x->kappa_max * (PHF_R(1.0) - MARGIN);
-    phf_uav_limits lim[PHF_MAX_SLOTS];
-    for (u = 0; u < f->n_slots; ++u) tightened(&f->uav[u], &lim[u]);
-    for (q = 0; q < map->n_radars; ++q)
-        if (radar_near(seg, &map->radar[q], f->safety_radius)) near[n_near++] = q;
-    check_limits = !surely_within_limits_split(x, seg, kappa_lim, lim);
-    if (!check_limits && n_near == 0) return;
-    for (j = 0; j <= np; ++j) {
-        phf_ph5_frame fr;
-        phf_real t = (phf_real)j / (phf_real)np;
-        phf_real w = ((j == 0 || j == np) ? PHF_R(0.5) : PHF_R(1.0)) / (phf_real)np;
-        if (n_near > 0) {
-            if (phf_ph5_eval_frame(seg, t, &fr) != PHF_OK) { add_violation(out, PHF_R(1.0)); continue; }
-        } else {
-            phf_ph5_frame_shape(seg, t, &fr);    /* no radar near: the position is not needed */
-        }
-        if (check_limits && phf_fabs(fr.kappa) > kappa_lim)
-            add_violation(out, (phf_fabs(fr.kappa) - kappa_lim) / x->kappa_max);
-        if (!check_limits && !radar_in_reach(map, near, n_near, fr.pos, f->safety_radius))
-            continue;   /* limits proven, no radar within reach of any UAV here: nothing to add */
-        for (u = 0; u < f->n_slots; ++u) {
-            phf_uav_state us;
-            phf_real v;
-            int which;
-            if (phf_uav_rates(f->slot[u], f->speed, fr.kappa, fr.dkappa_ds, &us.speed, &us.turn_rate) != PHF_OK) {
-                add_violation(out, PHF_R(1.0));
-                continue;
-            }
-            if (check_limits && (v = phf_uav_excess(&lim[u], us.speed, us.turn_rate, &which)) > PHF_R(0.0))
-                add_violation(out, v);
-            for (q = 0; q < n_near; ++q) {
-                const phf_radar *rd = &map->radar[near[q]];
-                phf_vec2 sl = f->slot[u], pos, d;
-                phf_real d2, reach = rd->radius + f->safety_radius;
-                /* Every slot lies within the safety radius of the centre. */
-                d = phf_v2_sub(fr.pos, rd->center);
-                if (phf_v2_dot(d, d) >= reach * reach) continue;
-                /* c + x T + y N, N = T turned left */
-                pos.x = fr.pos.x + sl.x * fr.tangent.x - sl.y * fr.tangent.y;
-                pos.y = fr.pos.y + sl.x * fr.tangent.y + sl.y * fr.tangent.x;
-                d = phf_v2_sub(pos, rd->center);
-                d2 = phf_v2_dot(d, d);
-                if (d2 < rd->radius * rd->radius) {
-                    d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
-                    /* ds_uav = (speed / V_f) ds, ds = sigma dt */
-                    out->radar += w * fr.sigma * (us.speed / f->speed) / (d2 * d2);
-                }
-            }
-        }
-    }
-}
-
 /* Certified and cheap: the curve keeps clearance r and stays in the area
  * (a shallow subdivision; undecided counts as "look closer"). */
 #define SCREEN_DEPTH 6
@@ -516,7 +347,7 @@ static phf_real evaluate_path(phf_plan_scratch *x)
 {
     const phf_threat_map *map = &x->sc->map;
     phf_real r = x->sc->formation.safety_radius;
-    sample_sums sums = { PHF_R(0.0), 0, PHF_R(0.0) };
+    phf_sample_sums sums = { PHF_R(0.0), 0, PHF_R(0.0) };
     phf_real len = PHF_R(0.0), bend = PHF_R(0.0);
     int k;
     if (build_segments(x) != PHF_OK) {
@@ -544,7 +375,7 @@ static phf_real evaluate_path(phf_plan_scratch *x)
         } else {
             sums.violated = 1; sums.violation += PHF_R(1.0);
         }
-        sample_segment(x, seg, &sums);
+        phf_plan_sample_segment(x, seg, &sums);
     }
     x->cost.length = len;
     x->cost.bending = bend;

@@ -1,0 +1,30 @@
+/*
+ * phf_internal_plan.h -- the planner's stage-2 sampling, shared by
+ * phf_plan.c and phf_plan_sample.c (not exported, not part of the API).
+ */
+#ifndef PHF_INTERNAL_PLAN_H
+#define PHF_INTERNAL_PLAN_H
+
+#include "phf/phf_plan.h"
+
+/* Relative tightening of curvature, speed and turn-rate limits inside the
+ * optimiser, so that the optimum also passes the exact checks between
+ * samples. */
+#define PHF_PLAN_MARGIN PHF_R(0.01)
+
+/* Sampled, graded violations and the per-UAV radar cost of segments. */
+typedef struct phf_sample_sums {
+    phf_real violation;   /* sum of normalised violations */
+    int violated;
+    phf_real radar;       /* 1/km^3 */
+} phf_sample_sums;
+
+/* Adds to *out what the N_p + 1 samples t_j = j / N_p (N_p = x->np_seg) of
+ * seg give: each sample's curvature and per-UAV speed and turn-rate excess
+ * over the limits tightened by PHF_PLAN_MARGIN, and each UAV's radar cost
+ * (trapezoid rule over the samples, ds_uav = (speed / V_f) ds).
+ * Samples where a certified screen proves that they add nothing are not
+ * evaluated: the sums are those of evaluating all of them. */
+void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out);
+
+#endif /* PHF_INTERNAL_PLAN_H */

@@ -1,0 +1,372 @@
+/*
+ * phf_plan_sample.c -- the stage-2 fitness's sampled terms
+ * (phf_internal_plan.h): per-UAV limit excess and radar cost at the
+ * N_p + 1 samples of a segment, evaluating only the samples that can add
+ * something.
+ *
+ * The samples are cut into at most SAMPLE_PIECES runs of consecutive
+ * samples (piece p: samples j0(p) .. j1(p), t in [j0 / N_p, j1 / N_p];
+ * neighbours share their end sample).  A sample is evaluated
+ *  - for the limits unless a certified coefficient screen proves every
+ *    limit on the whole segment or on a piece holding the sample (its
+ *    excess would be <= 0 and add nothing);
+ *  - for the radar cost unless a piece holding it is proven out of reach
+ *    of every radar: the piece lies in the disc about the midpoint of its
+ *    chord with radius half its arc length (an ellipse with the chord's
+ *    ends as foci holds it), and every UAV lies within the safety radius
+ *    of the centre.
+ * The sums are those of evaluating every sample, in the same order, up to
+ * the rounding of a sampled excess that the screen proves <= 0.
+ */
+#include "phf_internal_plan.h"
+#include "phf_internal_formation.h"
+#include "phf_internal_ph.h"
+
+/* Pieces per segment: a power of two, <= 32 (a bit mask). */
+#define SAMPLE_PIECES 8
+
+/* Everything a sample is checked against. */
+typedef struct sample_ctx {
+    const phf_plan_scratch *x;
+    const phf_ph5 *seg;
+    phf_real kappa_lim;                 /* 1/km, tightened */
+    phf_uav_limits lim[PHF_MAX_SLOTS];  /* tightened */
+    phf_real q_lo[PHF_MAX_SLOTS], q_hi[PHF_MAX_SLOTS];   /* Q range of those speeds: (v / V_f)^2 */
+    int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
+} sample_ctx;
+
+static void tightened(const phf_uav_limits *in, phf_uav_limits *out)
+{
+    out->speed_min = in->speed_min * (PHF_R(1.0) + PHF_PLAN_MARGIN * PHF_R(0.5));
+    out->speed_max = in->speed_max * (PHF_R(1.0) - PHF_PLAN_MARGIN * PHF_R(0.5));
+    out->turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+}
+
+/* ---- Certified limit screen ---------------------------------------------------- */
+
+/* Products in Bernstein form: (a b)_k = sum_{i+j=k} W_ij a_i b_j with
+ * W_ij = C(m, i) C(n, j) / C(m + n, i + j) for degrees m, n. */
+static const phf_real w44[5][5] = {   /* sigma^2 */
+    { PHF_R(1.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(70.0) },
+    { PHF_R(1.0) / PHF_R(2.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(1.0) / PHF_R(14.0) },
+    { PHF_R(3.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(18.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(14.0) },
+    { PHF_R(1.0) / PHF_R(14.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(2.0) },
+    { PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(1.0) },
+};
+static const phf_real w26[3][7] = {   /* N raised to degree 8 (times the constant 1 of degree 6) */
+    { PHF_R(1.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(5.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0),
+      PHF_R(3.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(28.0) },
+    { PHF_R(1.0) / PHF_R(4.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(4.0) / PHF_R(7.0),
+      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(4.0) },
+    { PHF_R(1.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(5.0) / PHF_R(14.0),
+      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(1.0) },
+};
+static const phf_real w14[2][5] = {   /* N' sigma */
+    { PHF_R(1.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(1.0) / PHF_R(5.0) },
+    { PHF_R(1.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(1.0) },
+};
+static const phf_real w23[3][4] = {   /* N sigma' */
+    { PHF_R(1.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(10.0), PHF_R(1.0) / PHF_R(10.0) },
+    { PHF_R(2.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0) },
+    { PHF_R(1.0) / PHF_R(10.0), PHF_R(3.0) / PHF_R(10.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(1.0) },
+};
+
+/* out[0 .. m + n] += s * (a b), W the m x n table above (row-major). */
+static inline void bern_mul_add(const phf_real *a, int m, const phf_real *b, int n, const phf_real *w, phf_real s,
+                         phf_real *out)
+{
+    int i, j;
+    for (i = 0; i <= m; ++i) {
+        phf_real sa = s * a[i];
+        for (j = 0; j <= n; ++j) out[i + j] += w[i * (n + 1) + j] * sa * b[j];
+    }
+}
+
+static phf_real max_abs(const phf_real *c, int n)
+{
+    phf_real m = PHF_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) m = phf_max(m, phf_fabs(c[i]));
+    return m;
+}
+
+/* With |kappa| <= k (1/km) and |dkappa/ds| <= kp (1/km^2), is every UAV
+ * surely within its limits?  Q = (1 - kappa y)^2 + (kappa x)^2 is convex
+ * in kappa: its range over [-k, k] is at the ends and the vertex. */
+static int uavs_within(const sample_ctx *c, phf_real k, phf_real kp)
+{
+    const phf_formation *f = &c->x->sc->formation;
+    int u;
+    if (!(k <= c->kappa_lim)) return 0;
+    for (u = 0; u < f->n_slots; ++u) {
+        phf_vec2 sl = f->slot[u];
+        phf_real r2 = sl.x * sl.x + sl.y * sl.y;
+        phf_real qp = PHF_R(1.0) - PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(+k) */
+        phf_real qm = PHF_R(1.0) + PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(-k) */
+        phf_real qmax = phf_max(qp, qm), qmin = phf_min(qp, qm), turn;
+        if (r2 > PHF_R(0.0) && phf_fabs(sl.y / r2) <= k)                   /* vertex inside [-k, k] */
+            qmin = PHF_R(1.0) - sl.y * sl.y / r2;
+        if (!(qmin > PHF_R(0.0))) return 0;
+        turn = f->speed * (k + phf_fabs(sl.x) * kp / qmin) / PHF_R(1000.0);
+        if (!(qmin >= c->q_lo[u]) || !(qmax <= c->q_hi[u]) || !(turn <= c->lim[u].turn_rate_max)) return 0;
+    }
+    return 1;
+}
+
+/* The part of the curve over t in [t0, t1] (h = t1 - t0 > 0), given by the
+ * preimage v restricted there (v(u) = w(t0 + h u)).  With sigma = |v|^2 and
+ * n = Im(conj(v) v_u) = h N in Bernstein form (sigma_i, n_i as in
+ * phf_ph5_from_preimage), kappa = 2 N / sigma^2 and
+ * dkappa/ds = 2 (N_t sigma - 2 N sigma_t) / sigma^4 = 2 M / (h^2 sigma^4),
+ * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients:
+ * |kappa| <= max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised
+ * to degree 8 (all S_i > 0); |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
+static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_real h, int tight)
+{
+    static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
+    phf_real s[5], n[3], dn[2], ds[4], s2[9] = { 0 }, n8[9] = { 0 }, m[6] = { 0 };
+    phf_real smin, k = PHF_R(0.0), kp;
+    int i;
+    s[0] = phf_v2_dot(v[0], v[0]);
+    s[1] = phf_v2_dot(v[0], v[1]);
+    s[2] = (PHF_R(2.0) * phf_v2_dot(v[1], v[1]) + phf_v2_dot(v[0], v[2])) / PHF_R(3.0);
+    s[3] = phf_v2_dot(v[1], v[2]);
+    s[4] = phf_v2_dot(v[2], v[2]);
+    n[0] = PHF_R(2.0) * phf_v2_cross(v[0], v[1]);
+    n[1] = phf_v2_cross(v[0], v[2]);
+    n[2] = PHF_R(2.0) * phf_v2_cross(v[1], v[2]);
+    smin = s[0];
+    for (i = 1; i < 5; ++i) smin = phf_min(smin, s[i]);
+    if (!(smin > PHF_R(0.0))) return 0;
+    if (tight) {
+        bern_mul_add(s, 4, s, 4, &w44[0][0], PHF_R(1.0), s2);
+        bern_mul_add(n, 2, one6, 6, &w26[0][0], PHF_R(1.0), n8);
+        for (i = 0; i <= 8; ++i) {
+            if (!(s2[i] > PHF_R(0.0))) return 0;
+            k = phf_max(k, PHF_R(2.0) * phf_fabs(n8[i]) / (h * s2[i]));
+        }
+    } else {
+        k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
+    }
+    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (n[i + 1] - n[i]);
+    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * (s[i + 1] - s[i]);
+    bern_mul_add(dn, 1, s, 4, &w14[0][0], PHF_R(1.0), m);
+    bern_mul_add(n, 2, ds, 3, &w23[0][0], PHF_R(-2.0), m);
+    kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
+    return uavs_within(c, k, kp);
+}
+
+/* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
+ * w(a, b), w(b, b). */
+static void w_restrict(const phf_vec2 w[3], phf_real a, phf_real b, phf_vec2 v[3])
+{
+    phf_real ua = PHF_R(1.0) - a, ub = PHF_R(1.0) - b;
+    phf_real c0[3], c1[3], c2[3];
+    int i;
+    c0[0] = ua * ua; c0[1] = PHF_R(2.0) * ua * a; c0[2] = a * a;
+    c1[0] = ua * ub; c1[1] = ua * b + a * ub; c1[2] = a * b;
+    c2[0] = ub * ub; c2[1] = PHF_R(2.0) * ub * b; c2[2] = b * b;
+    v[0] = v[1] = v[2] = phf_v2(PHF_R(0.0), PHF_R(0.0));
+    for (i = 0; i < 3; ++i) {
+        v[0] = phf_v2_add(v[0], phf_v2_scale(w[i], c0[i]));
+        v[1] = phf_v2_add(v[1], phf_v2_scale(w[i], c1[i]));
+        v[2] = phf_v2_add(v[2], phf_v2_scale(w[i], c2[i]));
+    }
+}
+
+/* Piece p of n_pieces: samples j0 .. j1 of np. */
+static void piece_samples(int p, int n_pieces, int np, int *j0, int *j1)
+{
+    *j0 = p * np / n_pieces;
+    *j1 = (p + 1) * np / n_pieces;
+}
+
+/* Bit p set: piece p needs its limits sampled.  The screen runs on the
+ * whole segment, then on the halves of every part that failed, down to
+ * the pieces (SAMPLE_PIECES = 2^k, each part a run of whole pieces). */
+static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
+{
+    unsigned mask;
+    int width, np = c->x->np_seg;
+    /* The cheap bound first: it settles most segments. */
+    if (piece_within_limits(c, c->seg->w, PHF_R(1.0), 0) || piece_within_limits(c, c->seg->w, PHF_R(1.0), 1))
+        return 0u;
+    mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
+    for (width = n_pieces / 2; width >= 1; width /= 2) {
+        int first;
+        for (first = 0; first < n_pieces; first += width) {
+            unsigned part = ((1u << width) - 1u) << first;
+            phf_vec2 v[3];
+            phf_real t0, t1;
+            int j0, j1, unused;
+            if ((mask & part) != part) continue;   /* an ancestor passed */
+            piece_samples(first, n_pieces, np, &j0, &unused);
+            piece_samples(first + width - 1, n_pieces, np, &unused, &j1);
+            t0 = (phf_real)j0 / (phf_real)np;
+            t1 = (phf_real)j1 / (phf_real)np;
+            w_restrict(c->seg->w, t0, t1, v);
+            if (piece_within_limits(c, v, t1 - t0, 0)) mask &= ~part;
+        }
+    }
+    return mask;
+}
+
+/* ---- Radar reach ---------------------------------------------------------------- */
+
+/* Might the control polygon's box come within the radius + reach of rd? */
+static int radar_near(const phf_ph5 *seg, const phf_radar *rd, phf_real reach)
+{
+    phf_real xmin = seg->p[0].x, xmax = xmin, ymin = seg->p[0].y, ymax = ymin, dx, dy;
+    int i;
+    for (i = 1; i < 6; ++i) {
+        xmin = phf_min(xmin, seg->p[i].x); xmax = phf_max(xmax, seg->p[i].x);
+        ymin = phf_min(ymin, seg->p[i].y); ymax = phf_max(ymax, seg->p[i].y);
+    }
+    dx = phf_max(phf_max(xmin - rd->center.x, rd->center.x - xmax), PHF_R(0.0));
+    dy = phf_max(phf_max(ymin - rd->center.y, rd->center.y - ymax), PHF_R(0.0));
+    return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
+}
+
+/* Is some radar of c->near within its radius + r (km) of the disc about
+ * centre m with radius e? */
+static int disc_in_reach(const sample_ctx *c, phf_vec2 m, phf_real e, phf_real r)
+{
+    const phf_threat_map *map = &c->x->sc->map;
+    int q;
+    for (q = 0; q < c->n_near; ++q) {
+        const phf_radar *rd = &map->radar[c->near[q]];
+        phf_vec2 d = phf_v2_sub(m, rd->center);
+        phf_real reach = rd->radius + r + e;
+        if (phf_v2_dot(d, d) < reach * reach) return 1;
+    }
+    return 0;
+}
+
+/* Bit p set: piece p may bring a UAV within a near radar's circle.
+ * Relative slack 1e-9 on the disc for the rounding of ends and lengths. */
+static unsigned radar_pieces(const sample_ctx *c, int n_pieces)
+{
+    phf_real r = c->x->sc->formation.safety_radius;
+    phf_vec2 a, b;
+    phf_real sa, sb;
+    unsigned mask = 0u;
+    int p, j0, j1, np = c->x->np_seg;
+    if (c->n_near == 0) return 0u;
+    a = c->seg->p[0];
+    sa = PHF_R(0.0);
+    for (p = 0; p < n_pieces; ++p) {
+        phf_real t1;
+        piece_samples(p, n_pieces, np, &j0, &j1);
+        t1 = (phf_real)j1 / (phf_real)np;
+        if (phf_ph5_position(c->seg, t1, &b) != PHF_OK || phf_ph5_arc_length(c->seg, t1, &sb) != PHF_OK)
+            return ~0u;   /* cannot bound: sample everything */
+        if (disc_in_reach(c, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
+                          PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r))
+            mask |= 1u << p;
+        a = b;
+        sa = sb;
+    }
+    return mask;
+}
+
+/* ---- One sample ----------------------------------------------------------------- */
+
+static void add_violation(phf_sample_sums *out, phf_real v)
+{
+    out->violated = 1;
+    out->violation += v;
+}
+
+/* Is some near radar within its radius + r (km) of the centre at p? */
+static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
+{
+    return disc_in_reach(c, p, PHF_R(0.0), r);
+}
+
+/* Sample t (trapezoid weight wt): the limits when `limits`, the radar
+ * cost when `radar`. */
+static void sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
+{
+    const phf_formation *f = &c->x->sc->formation;
+    const phf_threat_map *map = &c->x->sc->map;
+    phf_ph5_frame fr;
+    int u, q;
+    if (radar) {
+        if (phf_ph5_eval_frame(c->seg, t, &fr) != PHF_OK) { add_violation(out, PHF_R(1.0)); return; }
+        radar = radar_in_reach(c, fr.pos, f->safety_radius);
+    } else {
+        phf_ph5_frame_shape(c->seg, t, &fr);    /* no radar near: the position is not needed */
+    }
+    if (limits && phf_fabs(fr.kappa) > c->kappa_lim)
+        add_violation(out, (phf_fabs(fr.kappa) - c->kappa_lim) / c->x->kappa_max);
+    if (!limits && !radar) return;
+    for (u = 0; u < f->n_slots; ++u) {
+        phf_real speed, turn, v;
+        int which;
+        if (!phf_uav_rates_unchecked(f->slot[u], f->speed, fr.kappa, fr.dkappa_ds, &speed, &turn)) {
+            add_violation(out, PHF_R(1.0));
+            continue;
+        }
+        if (limits && (v = phf_uav_excess(&c->lim[u], speed, turn, &which)) > PHF_R(0.0))
+            add_violation(out, v);
+        if (!radar) continue;
+        for (q = 0; q < c->n_near; ++q) {
+            const phf_radar *rd = &map->radar[c->near[q]];
+            phf_vec2 sl = f->slot[u], pos, d;
+            phf_real d2, reach = rd->radius + f->safety_radius;
+            /* Every slot lies within the safety radius of the centre. */
+            d = phf_v2_sub(fr.pos, rd->center);
+            if (phf_v2_dot(d, d) >= reach * reach) continue;
+            /* c + x T + y N, N = T turned left */
+            pos.x = fr.pos.x + sl.x * fr.tangent.x - sl.y * fr.tangent.y;
+            pos.y = fr.pos.y + sl.x * fr.tangent.y + sl.y * fr.tangent.x;
+            d = phf_v2_sub(pos, rd->center);
+            d2 = phf_v2_dot(d, d);
+            if (d2 < rd->radius * rd->radius) {
+                d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
+                /* ds_uav = (speed / V_f) ds, ds = sigma dt */
+                out->radar += wt * fr.sigma * (speed / f->speed) / (d2 * d2);
+            }
+        }
+    }
+}
+
+void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out)
+{
+    const phf_formation *f = &x->sc->formation;
+    const phf_threat_map *map = &x->sc->map;
+    sample_ctx c;
+    unsigned lim_mask, rad_mask;
+    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, u, q;
+    while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
+    c.x = x;
+    c.seg = seg;
+    c.kappa_lim = x->kappa_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+    for (u = 0; u < f->n_slots; ++u) {
+        phf_real lo, hi;
+        tightened(&f->uav[u], &c.lim[u]);
+        lo = c.lim[u].speed_min / f->speed;
+        hi = c.lim[u].speed_max / f->speed;
+        c.q_lo[u] = lo * lo;
+        c.q_hi[u] = hi * hi;
+    }
+    c.n_near = 0;
+    for (q = 0; q < map->n_radars; ++q)
+        if (radar_near(seg, &map->radar[q], f->safety_radius)) c.near[c.n_near++] = q;
+    lim_mask = limit_pieces(&c, n_pieces);
+    rad_mask = radar_pieces(&c, n_pieces);
+    for (p = 0; p < n_pieces; ++p) {
+        int j, j0, j1;
+        if (!((lim_mask | rad_mask) >> p & 1u)) continue;
+        piece_samples(p, n_pieces, np, &j0, &j1);
+        for (j = p == 0 ? j0 : j0 + 1; j <= j1; ++j) {
+            /* The end sample is shared with the next piece: a proof for
+             * either piece covers it. */
+            unsigned here = (j == j1 && p + 1 < n_pieces) ? (3u << p) : (1u << p);
+            int limits = (lim_mask & here) == here, radar = (rad_mask & here) == here;
+            phf_real t = (phf_real)j / (phf_real)np;
+            phf_real wt = ((j == 0 || j == np) ? PHF_R(0.5) : PHF_R(1.0)) / (phf_real)np;
+            if (limits || radar) sample_point(&c, t, wt, limits, radar, out);
+        }
+    }
+}

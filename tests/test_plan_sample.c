@@ -1,0 +1,118 @@
+/* test_plan_sample.c -- the stage-2 fitness's sampled terms (src/phf_plan_sample.c,
+ * internal): skipping the samples its screens prove add nothing must give
+ * the sums of evaluating every sample.  The truth here evaluates all
+ * N_p + 1 samples with the public API alone. */
+#include "check_util.h"
+#include "paper_scenarios.h"
+#include "../src/phf_internal_plan.h"
+
+#define MARGIN 0.01
+
+/* Every sample, the documented way (phf_internal_plan.h). */
+static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out)
+{
+    const phf_formation *f = &x->sc->formation;
+    const phf_threat_map *map = &x->sc->map;
+    double klim = x->kappa_max * (1.0 - MARGIN);
+    int np = x->np_seg, j, u, q;
+    for (j = 0; j <= np; ++j) {
+        phf_ph5_frame fr;
+        double t = (double)j / np, w = ((j == 0 || j == np) ? 0.5 : 1.0) / np;
+        ck_assert_ok(phf_ph5_eval_frame(seg, t, &fr));
+        if (fabs(fr.kappa) > klim) {
+            out->violated = 1;
+            out->violation += (fabs(fr.kappa) - klim) / x->kappa_max;
+        }
+        for (u = 0; u < f->n_slots; ++u) {
+            phf_uav_limits lim = f->uav[u];
+            phf_uav_state us;
+            phf_real v;
+            int which;
+            phf_vec2 sl = f->slot[u], pos;
+            lim.speed_min *= 1.0 + 0.5 * MARGIN;
+            lim.speed_max *= 1.0 - 0.5 * MARGIN;
+            lim.turn_rate_max *= 1.0 - MARGIN;
+            if (phf_uav_rates(sl, f->speed, fr.kappa, fr.dkappa_ds, &us.speed, &us.turn_rate) != PHF_OK) {
+                out->violated = 1;
+                out->violation += 1.0;
+                continue;
+            }
+            ck_assert_ok(phf_uav_limits_violation(&lim, &us, &v, &which));
+            if (v > 0.0) {
+                out->violated = 1;
+                out->violation += v;
+            }
+            pos.x = fr.pos.x + sl.x * fr.tangent.x - sl.y * fr.tangent.y;
+            pos.y = fr.pos.y + sl.x * fr.tangent.y + sl.y * fr.tangent.x;
+            for (q = 0; q < map->n_radars; ++q) {
+                const phf_radar *rd = &map->radar[q];
+                double dx = pos.x - rd->center.x, dy = pos.y - rd->center.y, d2 = dx * dx + dy * dy;
+                if (d2 < rd->radius * rd->radius) {
+                    d2 = fmax(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
+                    out->radar += w * fr.sigma * (us.speed / f->speed) / (d2 * d2);
+                }
+            }
+        }
+    }
+}
+
+/* Random Hermite segments around the paper's map: some cross radars, some
+ * turn too hard for the formation, most do neither. */
+START_TEST(test_screened_sums_equal_full_sums)
+{
+    static phf_plan_scratch x;
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_rng rng;
+    int trial, n_violated = 0, n_radar = 0, n_clean = 0, n_mixed = 0;
+    static const int nps[4] = { 50, 7, 2, 64 };
+    paper_pose_fill[0](&sc, &set);
+    phf_rng_seed(&rng, 42u, 7u);
+    memset(&x, 0, sizeof x);
+    x.sc = &sc;
+    for (trial = 0; trial < 4000; ++trial) {
+        phf_sample_sums fast = { 0.0, 0, 0.0 }, full = { 0.0, 0, 0.0 };
+        phf_vec2 p0, p1;
+        phf_ph5 seg;
+        double len = test_uniform(&rng, 2.0, 30.0), dir = test_uniform(&rng, -PHF_PI, PHF_PI);
+        double th0 = dir + test_uniform(&rng, -1.2, 1.2), th1 = dir + test_uniform(&rng, -1.2, 1.2);
+        const phf_radar *rd = &sc.map.radar[phf_rng_below(&rng, (uint32_t)sc.map.n_radars)];
+        p0.x = rd->center.x + test_uniform(&rng, -15.0, 15.0);
+        p0.y = rd->center.y + test_uniform(&rng, -15.0, 15.0);
+        p1.x = p0.x + len * cos(dir);
+        p1.y = p0.y + len * sin(dir);
+        if (phf_ph5_hermite(p0, th0, len * test_uniform(&rng, 0.3, 1.6), p1, th1,
+                            len * test_uniform(&rng, 0.3, 1.6), &seg) != PHF_OK)
+            continue;
+        x.kappa_max = test_uniform(&rng, 0.05, 1.0);
+        x.np_seg = nps[trial % 4];
+        phf_plan_sample_segment(&x, &seg, &fast);
+        sample_all(&x, &seg, &full);
+        ck_assert_int_eq(fast.violated, full.violated);
+        ck_assert_rel(fast.violation, full.violation, 1e-12);
+        ck_assert_rel(fast.radar, full.radar, 1e-12);
+        n_violated += full.violated;
+        n_radar += full.radar > 0.0;
+        n_clean += !full.violated && full.radar == 0.0;
+        n_mixed += full.violated && full.radar > 0.0;
+    }
+    /* Every kind of segment was seen, so the equalities above meant something. */
+    ck_assert_int_gt(n_violated, 200);
+    ck_assert_int_gt(n_radar, 200);
+    ck_assert_int_gt(n_clean, 200);
+    ck_assert_int_gt(n_mixed, 50);
+}
+END_TEST
+
+Suite *make_suite(void);
+Suite *make_suite(void)
+{
+    Suite *s = suite_create("plan_sample");
+    TCase *tc = tcase_create("screens");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_screened_sums_equal_full_sums);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+PHF_CHECK_MAIN()
