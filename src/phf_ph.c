@@ -81,6 +81,16 @@ size_t phf_sizeof_ph5_kmax(void) { return sizeof(phf_ph5_kmax); }
 
 /* ---- Construction -------------------------------------------------------- */
 
+/* N = Im(conj(w) w') in Bernstein form (degree 2). */
+static void knum_of(phf_vec2 w0, phf_vec2 w1, phf_vec2 w2, phf_real kn[3])
+{
+    kn[0] = PHF_R(2.0) * phf_v2_cross(w0, w1);
+    kn[1] = phf_v2_cross(w0, w2);
+    kn[2] = PHF_R(2.0) * phf_v2_cross(w1, w2);
+}
+
+static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real *turning);
+
 phf_status phf_ph5_from_preimage(phf_vec2 p0, phf_vec2 w0, phf_vec2 w1, phf_vec2 w2, phf_ph5 *out)
 {
     phf_vec2 h[5];
@@ -107,9 +117,7 @@ phf_status phf_ph5_from_preimage(phf_vec2 p0, phf_vec2 w0, phf_vec2 w1, phf_vec2
     out->sigma[2] = (PHF_R(2.0) * phf_v2_dot(w1, w1) + phf_v2_dot(w0, w2)) / PHF_R(3.0);
     out->sigma[3] = phf_v2_dot(w1, w2);
     out->sigma[4] = phf_v2_dot(w2, w2);
-    out->knum[0] = PHF_R(2.0) * phf_v2_cross(w0, w1);
-    out->knum[1] = phf_v2_cross(w0, w2);
-    out->knum[2] = PHF_R(2.0) * phf_v2_cross(w1, w2);
+    knum_of(w0, w1, w2, out->knum);
     sum = PHF_R(0.0);
     out->s[0] = PHF_R(0.0);
     for (k = 0; k < 5; ++k) {
@@ -134,9 +142,10 @@ static phf_status hermite_check(phf_vec2 p0, phf_real theta0, phf_real m0,
     return PHF_OK;
 }
 
-/* What the four candidates have in common. */
+/* What the four candidates have in common; root[i] is the square root of
+ * the discriminant for w2 = +-sqrt(d1) (i = 0, 1), shared by roots + and -. */
 typedef struct hermite_base {
-    phf_vec2 p0, p1, w0, sq1, base;
+    phf_vec2 p0, p1, w0, sq1, base, root[2];
 } hermite_base;
 
 static phf_status hermite_setup(phf_vec2 p0, phf_real theta0, phf_real m0,
@@ -144,6 +153,7 @@ static phf_status hermite_setup(phf_vec2 p0, phf_real theta0, phf_real m0,
 {
     phf_vec2 d0, d1, dp;
     phf_real s, c;
+    int i;
     phf_status st = hermite_check(p0, theta0, m0, p1, theta1, m1);
     if (st != PHF_OK) return st;
     phf_sincos(theta0, &s, &c);
@@ -157,17 +167,31 @@ static phf_status hermite_setup(phf_vec2 p0, phf_real theta0, phf_real m0,
     dp = phf_v2_sub(p1, p0);
     /* 120 dp - 15 (d0 + d1), the part of the discriminant common to all. */
     h->base = phf_v2_sub(phf_v2_scale(dp, PHF_R(120.0)), phf_v2_scale(phf_v2_add(d0, d1), PHF_R(15.0)));
+    for (i = 0; i < 2; ++i) {
+        phf_vec2 w2 = i == 0 ? h->sq1 : phf_v2_scale(h->sq1, PHF_R(-1.0));
+        h->root[i] = phf_cx_sqrt(phf_v2_add(h->base, phf_v2_scale(phf_cx_mul(h->w0, w2), PHF_R(10.0))));
+    }
     return PHF_OK;
 }
 
-/* Candidate k = 2 i + j: w2 = +-sqrt(d1) (i), root +- (j). */
-static phf_status hermite_one(const hermite_base *h, int k, phf_ph5 *o)
+/* Preimage w of candidate k = 2 i + j: w2 = +-sqrt(d1) (i), root +- (j). */
+static void hermite_w(const hermite_base *h, int k, phf_vec2 w[3])
 {
     phf_vec2 w2 = k < 2 ? h->sq1 : phf_v2_scale(h->sq1, PHF_R(-1.0));
-    phf_vec2 root = phf_cx_sqrt(phf_v2_add(h->base, phf_v2_scale(phf_cx_mul(h->w0, w2), PHF_R(10.0))));
+    phf_vec2 root = h->root[k / 2];
     phf_vec2 mid = phf_v2_scale(phf_v2_add(h->w0, w2), PHF_R(-3.0));
-    phf_vec2 w1 = phf_v2_scale(k % 2 == 0 ? phf_v2_add(mid, root) : phf_v2_sub(mid, root), PHF_R(0.25));
-    phf_status st = phf_ph5_from_preimage(h->p0, h->w0, w1, w2, o);
+    w[0] = h->w0;
+    w[1] = phf_v2_scale(k % 2 == 0 ? phf_v2_add(mid, root) : phf_v2_sub(mid, root), PHF_R(0.25));
+    w[2] = w2;
+}
+
+/* Candidate k as a full segment. */
+static phf_status hermite_one(const hermite_base *h, int k, phf_ph5 *o)
+{
+    phf_vec2 w[3];
+    phf_status st;
+    hermite_w(h, k, w);
+    st = phf_ph5_from_preimage(h->p0, w[0], w[1], w[2], o);
     if (st != PHF_OK) return st;
     /* r(1) = p1 up to rounding; make the join exact. */
     o->p[5] = h->p1;
@@ -187,9 +211,14 @@ phf_status phf_ph5_hermite_candidates(phf_vec2 p0, phf_real theta0, phf_real m0,
     return st;
 }
 
-/* Least total turning, then least bending energy, then the first. */
+/* Least total turning, then least bending energy, then the first.  An
+ * unknown value (+inf: a cusp, a failed quadrature) ties only with another
+ * unknown one: with inf <= inf, a plain relative test would tie it with
+ * every finite value, and a degenerate candidate could then win on a
+ * rounding-noise energy. */
 static int close_rel(phf_real a, phf_real b, phf_real abs_tol)
 {
+    if (!phf_isfinite(a) || !phf_isfinite(b)) return !phf_isfinite(a) && !phf_isfinite(b);
     return phf_fabs(a - b) <= PHF_R(1e-9) * phf_max(phf_fabs(a), phf_fabs(b)) + abs_tol;
 }
 
@@ -204,8 +233,27 @@ static phf_real energy_or_huge(const hermite_base *h, int k, phf_ph5 *tmp, phf_p
     return e;
 }
 
-/* One candidate after another (each remade when it is needed again: the same
- * operations, so the same bits), not four on the stack. */
+/* phf_ph5_from_preimage cannot fail on this preimage from a start point
+ * p0: w0 is not zero (in its own test, |w0|^2 > 0) and every number it
+ * forms stays finite, as all components of w are below 1e150 in
+ * magnitude (products below 1e300, sums of a few of them) and p0 below
+ * 1e300.  Then the segment need not be built to know its status. */
+static int preimage_safe(phf_vec2 p0, const phf_vec2 w[3])
+{
+    const phf_real lim = PHF_R(1e150);
+    int i;
+    if (!(phf_v2_dot(w[0], w[0]) > PHF_R(0.0))) return 0;
+    if (!(phf_fabs(p0.x) < PHF_R(1e300)) || !(phf_fabs(p0.y) < PHF_R(1e300))) return 0;
+    for (i = 0; i < 3; ++i)
+        if (!(phf_fabs(w[i].x) < lim) || !(phf_fabs(w[i].y) < lim)) return 0;
+    return 1;
+}
+
+/* The total turning of each candidate comes from its preimage alone (the
+ * same numbers phf_ph5_total_turning reads from the built segment, so the
+ * same bits and the same choice); only the winner is built.  A candidate
+ * whose build could fail (preimage_safe) is built first, so that the
+ * statuses stay those of building all four. */
 static phf_status hermite_pick(phf_vec2 p0, phf_real theta0, phf_real m0,
                                phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
                                phf_ph5_energy_scratch *scratch)
@@ -218,8 +266,13 @@ static phf_status hermite_pick(phf_vec2 p0, phf_real theta0, phf_real m0,
     if (!out) return PHF_E_NULL;
     st = hermite_setup(p0, theta0, m0, p1, theta1, m1, &h);
     for (k = 0; k < 4 && st == PHF_OK; ++k) {
-        st = hermite_one(&h, k, &tmp);
-        if (st == PHF_OK && phf_ph5_total_turning(&tmp, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
+        phf_vec2 w[3];
+        phf_real kn[3];
+        hermite_w(&h, k, w);
+        if (!preimage_safe(h.p0, w)) st = hermite_one(&h, k, &tmp);
+        if (st != PHF_OK) break;
+        knum_of(w[0], w[1], w[2], kn);
+        if (turning_of_w(w, kn, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
     }
     if (st != PHF_OK) return st;
     for (k = 1; k < 4; ++k) {
@@ -460,17 +513,15 @@ static int w_zeros(const phf_vec2 w[3], phf_vec2 z[2])
     return n;
 }
 
-phf_status phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning)
+/* The total turning of the preimage w with N = kn (Bernstein). */
+static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real *turning)
 {
     phf_vec2 a, c, q;
     phf_real knots[4], total = PHF_R(0.0);
-    phf_status st;
     int nk, i;
-    if (!seg || !turning) return PHF_E_NULL;
-    if ((st = seg_check(seg)) != PHF_OK) return st;
-    w_factor(seg->w, &a, &q, &c);
+    w_factor(w, &a, &q, &c);
     knots[0] = PHF_R(0.0);
-    nk = 1 + quad_roots_unit(seg->knum, &knots[1]);
+    nk = 1 + quad_roots_unit(kn, &knots[1]);
     knots[nk++] = PHF_R(1.0);
     for (i = 0; i + 1 < nk; ++i) {
         phf_real d1, d2;
@@ -481,6 +532,14 @@ phf_status phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning)
     }
     *turning = PHF_R(2.0) * total;
     return PHF_OK;
+}
+
+phf_status phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning)
+{
+    phf_status st;
+    if (!seg || !turning) return PHF_E_NULL;
+    if ((st = seg_check(seg)) != PHF_OK) return st;
+    return turning_of_w(seg->w, seg->knum, turning);
 }
 
 /* ---- Bending energy: adaptive Gauss-Kronrod (7, 15) ------------------------ */

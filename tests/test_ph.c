@@ -453,6 +453,81 @@ START_TEST(selection_is_least_total_turning)
 }
 END_TEST
 
+/* The documented rule, applied the long way to the four built candidates:
+ * least total turning; turnings within 1e-9 relative (+ 1e-12 rad) tie and
+ * go to the least bending energy (same relative rule), then the first. */
+static int close_rule(double a, double b, double abs_tol)
+{
+    if (!isfinite(a) || !isfinite(b)) return !isfinite(a) && !isfinite(b);   /* unknown ties unknown only */
+    return fabs(a - b) <= 1e-9 * fmax(fabs(a), fabs(b)) + abs_tol;
+}
+
+static double energy_or_inf(const phf_ph5 *c)
+{
+    double e = HUGE_VAL;
+    phf_status st = phf_ph5_bending_energy(c, 1e-10, &e, NULL);
+    return st != PHF_OK && !isfinite(e) ? HUGE_VAL : e;
+}
+
+static int exhaustive_pick(const phf_ph5 c[4], int *tied)
+{
+    double turn[4], ebest = -1.0;
+    int k, best = 0;
+    for (k = 0; k < 4; ++k)
+        if (phf_ph5_total_turning(&c[k], &turn[k]) != PHF_OK) turn[k] = HUGE_VAL;
+    for (k = 1; k < 4; ++k) {
+        if (close_rule(turn[k], turn[best], 1e-12)) {
+            double ek = energy_or_inf(&c[k]);
+            ++*tied;
+            if (ebest < 0.0) ebest = energy_or_inf(&c[best]);
+            if (ek < ebest && !close_rule(ek, ebest, 0.0)) { best = k; ebest = ek; }
+        } else if (turn[k] < turn[best]) {
+            best = k;
+            ebest = -1.0;
+        }
+    }
+    return best;
+}
+
+/* phf_ph5_hermite (which never builds the losers) returns, bit for bit,
+ * the candidate the exhaustive rule picks: random data, mirror-symmetric
+ * and straight data (exact ties), and extreme scales (the statuses of
+ * building all four, overflow included). */
+START_TEST(selection_matches_the_exhaustive_rule)
+{
+    static const double scales[] = { 1e-150, 1e-3, 1.0, 1e140, 1e152, 1e300 };
+    phf_rng r;
+    int n, k, tied = 0;
+    phf_rng_seed(&r, 23u, 1u);
+    for (n = 0; n < 3000; ++n) {
+        hdata h = random_hermite(&r);
+        phf_ph5 c[4], s;
+        if (n % 3 == 1) {            /* mirror-symmetric about the bisector */
+            h.th1 = 2.0 * atan2(h.p1.y - h.p0.y, h.p1.x - h.p0.x) - h.th0;
+            h.m1 = h.m0;
+        } else if (n % 3 == 2 && n % 2 == 0) {   /* straight, or nearly */
+            h.th0 = h.th1 = atan2(h.p1.y - h.p0.y, h.p1.x - h.p0.x) + (n % 4 == 0 ? 0.0 : 1e-10);
+        }
+        ck_assert_ok(phf_ph5_hermite_candidates(h.p0, h.th0, h.m0, h.p1, h.th1, h.m1, c));
+        ck_assert_ok(phf_ph5_hermite(h.p0, h.th0, h.m0, h.p1, h.th1, h.m1, &s));
+        k = exhaustive_pick(c, &tied);
+        ck_assert_msg(memcmp(&s, &c[k], sizeof s) == 0, "case %d: not candidate %d", n, k);
+    }
+    ck_assert_int_ge(tied, 100);
+    for (k = 0; k < 6; ++k) {
+        phf_vec2 p0 = phf_v2(0.3 * scales[k], -0.2 * scales[k]), p1 = phf_v2(1.1 * scales[k], 0.4 * scales[k]);
+        phf_ph5 c[4], s;
+        phf_status sc = phf_ph5_hermite_candidates(p0, 0.4, 1.3 * scales[k], p1, -0.2, 0.9 * scales[k], c);
+        phf_status sh = phf_ph5_hermite(p0, 0.4, 1.3 * scales[k], p1, -0.2, 0.9 * scales[k], &s);
+        ck_assert_int_eq(sh, sc);
+        if (sc == PHF_OK) {
+            int dummy = 0;
+            ck_assert(memcmp(&s, &c[exhaustive_pick(c, &dummy)], sizeof s) == 0);
+        }
+    }
+}
+END_TEST
+
 /* Mirror-symmetric data (about the chord's perpendicular bisector): the
  * chosen curve has no loop (turns less than pi in total for these mild
  * headings), is itself symmetric, and is the same every time. */
@@ -757,6 +832,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, straight_line_is_exact);
     tcase_add_test(tc, near_circular_arc);
     tcase_add_test(tc, selection_is_least_total_turning);
+    tcase_add_test(tc, selection_matches_the_exhaustive_rule);
     tcase_add_test(tc, symmetric_data_gives_a_loop_free_symmetric_curve);
     tcase_add_test(tc, bending_energy_matches_adaptive_simpson);
     tcase_add_test(tc, certified_max_curvature_bounds_dense_sampling);

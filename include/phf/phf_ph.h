@@ -118,8 +118,12 @@ phf_ph5_hermite_candidates(phf_vec2 p0, phf_real theta0, phf_real m0,
  * from a smooth arc, while the total turning also penalises every wiggle
  * and loop.  Candidates whose turning agrees within 1e-9 relative (plus
  * 1e-12 rad) are tied; ties go to the least bending energy (same
- * relative tie rule), then to the first in the fixed order above.  Same
- * inputs and statuses as phf_ph5_hermite_candidates(). */
+ * relative tie rule), then to the first in the fixed order above.  A
+ * candidate whose turning or energy is unknown (a cusp: PHF_E_DEGENERATE
+ * from the functions below) counts as +inf and ties only with another
+ * unknown one.  Only the winner is built (the others' turning comes from
+ * their preimage, same bits).  Same inputs and statuses as
+ * phf_ph5_hermite_candidates(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_hermite(phf_vec2 p0, phf_real theta0, phf_real m0,
                 phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out);
