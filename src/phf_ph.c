@@ -560,27 +560,50 @@ static const phf_real gk_wg[4] = {
     PHF_R(0.129484966168869693270611432679082), PHF_R(0.279705391489276667901467771423780),
     PHF_R(0.381830050505118944950369775488975), PHF_R(0.417959183673469387755102040816327) };
 
-/* kappa^2 sigma = 4 N^2 / sigma^3 at t; -1 if sigma = 0. */
-static phf_real energy_density(const phf_vec2 w[3], phf_real t)
+/* The preimage in power form, w(t) = (a t + b) t + c, and N(t) =
+ * Im(conj(w) w') = (n2 t + n1) t + n0 (exactly quadratic: the t^3 term
+ * Im(conj(a) a) vanishes), so that a density costs two Horner steps. */
+typedef struct energy_poly {
+    phf_vec2 a, b, c;
+    phf_real n2, n1, n0;
+} energy_poly;
+
+static energy_poly energy_poly_of(const phf_vec2 w[3])
 {
-    phf_vec2 dw, v = w_eval(w, t, &dw);
-    phf_real sig = phf_v2_dot(v, v), n = phf_v2_cross(v, dw);
+    energy_poly e;
+    e.c = w[0];
+    e.b = phf_v2_scale(phf_v2_sub(w[1], w[0]), PHF_R(2.0));
+    e.a = phf_v2_add(phf_v2_sub(w[0], phf_v2_scale(w[1], PHF_R(2.0))), w[2]);
+    /* Im(conj(a t^2 + b t + c) (2 a t + b)) */
+    e.n2 = -phf_v2_cross(e.a, e.b);
+    e.n1 = PHF_R(2.0) * phf_v2_cross(e.c, e.a);
+    e.n0 = phf_v2_cross(e.c, e.b);
+    return e;
+}
+
+/* kappa^2 sigma = 4 N^2 / sigma^3 at t; -1 if sigma = 0.  sigma = |w|^2
+ * from w itself (not from a quartic in t), so that it keeps its relative
+ * accuracy near a zero of w, where the density peaks. */
+static inline phf_real energy_density(const energy_poly *e, phf_real t)
+{
+    phf_real vx = (e->a.x * t + e->b.x) * t + e->c.x, vy = (e->a.y * t + e->b.y) * t + e->c.y;
+    phf_real sig = vx * vx + vy * vy, n = (e->n2 * t + e->n1) * t + e->n0;
     if (!(sig > PHF_R(0.0))) return PHF_R(-1.0);
     return PHF_R(4.0) * n * n / (sig * sig * sig);
 }
 
 /* K15 and |K15 - G7| on [lo, hi]; -1 if sigma vanished at a node. */
-static int gk15(const phf_vec2 w[3], phf_real lo, phf_real hi, phf_real *k15, phf_real *err)
+static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, phf_real *err)
 {
     phf_real c = PHF_R(0.5) * (lo + hi), h = PHF_R(0.5) * (hi - lo);
-    phf_real fc = energy_density(w, c);
+    phf_real fc = energy_density(e, c);
     phf_real sk, sg;
     int j;
     if (fc < PHF_R(0.0)) return -1;
     sk = gk_wk[7] * fc;
     sg = gk_wg[3] * fc;
     for (j = 0; j < 7; ++j) {
-        phf_real f1 = energy_density(w, c - h * gk_x[j]), f2 = energy_density(w, c + h * gk_x[j]);
+        phf_real f1 = energy_density(e, c - h * gk_x[j]), f2 = energy_density(e, c + h * gk_x[j]);
         if (f1 < PHF_R(0.0) || f2 < PHF_R(0.0)) return -1;
         sk += gk_wk[j] * (f1 + f2);
         if (j % 2 == 1) sg += gk_wg[j / 2] * (f1 + f2);
@@ -646,6 +669,7 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
 {
     phf_real *lo, *hi, *val, *er;
     phf_real total, etotal, floor_e;
+    energy_poly ep;
     phf_status st;
     int n, nb, i;
     if (!seg || !energy || !scratch) return PHF_E_NULL;
@@ -657,11 +681,12 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
      * whole segment, negligible; it stops the refinement on straight lines
      * whose energy is rounding noise. */
     floor_e = seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0);
+    ep = energy_poly_of(seg->w);
     nb = graded_breaks(seg->w, scratch->bp);
     for (n = 0; n <= nb; ++n) {
         lo[n] = n == 0 ? PHF_R(0.0) : scratch->bp[n - 1];
         hi[n] = n == nb ? PHF_R(1.0) : scratch->bp[n];
-        if (gk15(seg->w, lo[n], hi[n], &val[n], &er[n]) != 0) return PHF_E_DEGENERATE;
+        if (gk15(&ep, lo[n], hi[n], &val[n], &er[n]) != 0) return PHF_E_DEGENERATE;
     }
     for (;;) {
         int worst = 0;
@@ -682,8 +707,8 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
         mid = PHF_R(0.5) * (lo[worst] + hi[worst]);
         lo[n] = mid; hi[n] = hi[worst];
         hi[worst] = mid;
-        if (gk15(seg->w, lo[worst], hi[worst], &val[worst], &er[worst]) != 0
-            || gk15(seg->w, lo[n], hi[n], &val[n], &er[n]) != 0)
+        if (gk15(&ep, lo[worst], hi[worst], &val[worst], &er[worst]) != 0
+            || gk15(&ep, lo[n], hi[n], &val[n], &er[n]) != 0)
             return PHF_E_DEGENERATE;
         ++n;
     }
