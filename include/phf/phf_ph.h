@@ -118,8 +118,12 @@ phf_ph5_hermite_candidates(phf_vec2 p0, phf_real theta0, phf_real m0,
  * from a smooth arc, while the total turning also penalises every wiggle
  * and loop.  Candidates whose turning agrees within 1e-9 relative (plus
  * 1e-12 rad) are tied; ties go to the least bending energy (same
- * relative tie rule), then to the first in the fixed order above.  Same
- * inputs and statuses as phf_ph5_hermite_candidates(). */
+ * relative tie rule), then to the first in the fixed order above.  A
+ * candidate whose turning or energy is unknown (a cusp: PHF_E_DEGENERATE
+ * from the functions below) counts as +inf and ties only with another
+ * unknown one.  Only the winner is built (the others' turning comes from
+ * their preimage, same bits).  Same inputs and statuses as
+ * phf_ph5_hermite_candidates(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_hermite(phf_vec2 p0, phf_real theta0, phf_real m0,
                 phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out);
@@ -178,7 +182,8 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * panels graded geometrically (ratio 3) towards each x, the finest of
  * width ~y (y clamped to >= 1e-6), so that no pole lies inside the
  * Bernstein ellipse of ratio 2 + sqrt(3) of any panel.  Then adaptive
- * Gauss-Kronrod (7, 15), halving the panel of largest |K15 - G7|, at most
+ * Gauss-Kronrod (7, 15) (the density from w and N in power form, two
+ * Horner steps a node), halving the panel of largest |K15 - G7|, at most
  * 128 panels, until the sum of |K15 - G7| is <= rtol (E + 1e-8 / length)
  * (rtol in [1e-14, 1e-2]; the floor is the energy of a curvature
  * 1e-4 / length over the whole segment, it ends the work on straight
