@@ -33,6 +33,9 @@ typedef struct sample_ctx {
     phf_uav_limits lim[PHF_MAX_SLOTS];  /* tightened */
     phf_real q_lo[PHF_MAX_SLOTS], q_hi[PHF_MAX_SLOTS];   /* Q range of those speeds: (v / V_f)^2 */
     int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
+    /* Power form of the position minus p[0] and of the arc length (set
+     * when n_near > 0): x(t) - p0.x = sum_k px[k] t^k, ... */
+    phf_real px[6], py[6], ps[6];
 } sample_ctx;
 
 static void tightened(const phf_uav_limits *in, phf_uav_limits *out)
@@ -242,8 +245,51 @@ static int disc_in_reach(const sample_ctx *c, phf_vec2 m, phf_real e, phf_real r
     return 0;
 }
 
+/* c[k] = coefficient of t^k of the degree-5 Bernstein polynomial b:
+ * C(5, k) sum_{i <= k} (-1)^(k - i) C(k, i) b_i.  The caller subtracts
+ * b_0 first, so that the sums cancel no more than the differences do. */
+static void power5(const phf_real b[6], phf_real c[6])
+{
+    static const phf_real c5[6] = { 1, 5, 10, 10, 5, 1 };
+    static const phf_real ck[6][6] = {
+        { 1 }, { -1, 1 }, { 1, -2, 1 }, { -1, 3, -3, 1 }, { 1, -4, 6, -4, 1 }, { -1, 5, -10, 10, -5, 1 }
+    };
+    int k, i;
+    for (k = 0; k < 6; ++k) {
+        phf_real sum = PHF_R(0.0);
+        for (i = 0; i <= k; ++i) sum += ck[k][i] * b[i];
+        c[k] = c5[k] * sum;
+    }
+}
+
+static phf_real horner5(const phf_real c[6], phf_real t)
+{
+    return ((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0];
+}
+
+static void set_power_forms(sample_ctx *c)
+{
+    phf_real bx[6], by[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        bx[i] = c->seg->p[i].x - c->seg->p[0].x;
+        by[i] = c->seg->p[i].y - c->seg->p[0].y;
+    }
+    power5(bx, c->px);
+    power5(by, c->py);
+    power5(c->seg->s, c->ps);
+}
+
+/* The centre at t (km), from the power form (rounding ~1e-15 of the
+ * segment's extent). */
+static phf_vec2 centre_at(const sample_ctx *c, phf_real t)
+{
+    return phf_v2(c->seg->p[0].x + horner5(c->px, t), c->seg->p[0].y + horner5(c->py, t));
+}
+
 /* Bit p set: piece p may bring a UAV within a near radar's circle.
- * Relative slack 1e-9 on the disc for the rounding of ends and lengths. */
+ * Slack 1e-9 (relative, and km) on the disc for the rounding of the ends
+ * and lengths. */
 static unsigned radar_pieces(const sample_ctx *c, int n_pieces)
 {
     phf_real r = c->x->sc->formation.safety_radius;
@@ -252,14 +298,18 @@ static unsigned radar_pieces(const sample_ctx *c, int n_pieces)
     unsigned mask = 0u;
     int p, j0, j1, np = c->x->np_seg;
     if (c->n_near == 0) return 0u;
+    /* The whole segment first: the disc about the middle of p0 p5. */
+    if (!disc_in_reach(c, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
+                       PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r))
+        return 0u;
     a = c->seg->p[0];
     sa = PHF_R(0.0);
     for (p = 0; p < n_pieces; ++p) {
         phf_real t1;
         piece_samples(p, n_pieces, np, &j0, &j1);
         t1 = (phf_real)j1 / (phf_real)np;
-        if (phf_ph5_position(c->seg, t1, &b) != PHF_OK || phf_ph5_arc_length(c->seg, t1, &sb) != PHF_OK)
-            return ~0u;   /* cannot bound: sample everything */
+        b = centre_at(c, t1);
+        sb = horner5(c->ps, t1);
         if (disc_in_reach(c, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
                           PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r))
             mask |= 1u << p;
@@ -291,12 +341,14 @@ static void sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limit
     const phf_threat_map *map = &c->x->sc->map;
     phf_ph5_frame fr;
     int u, q;
+    phf_vec2 centre = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (radar) {
-        if (phf_ph5_eval_frame(c->seg, t, &fr) != PHF_OK) { add_violation(out, PHF_R(1.0)); return; }
-        radar = radar_in_reach(c, fr.pos, f->safety_radius);
-    } else {
-        phf_ph5_frame_shape(c->seg, t, &fr);    /* no radar near: the position is not needed */
+        centre = centre_at(c, t);
+        radar = radar_in_reach(c, centre, f->safety_radius);
+        if (!radar && !limits) return;
     }
+    phf_ph5_frame_shape(c->seg, t, &fr);
+    fr.pos = centre;
     if (limits && phf_fabs(fr.kappa) > c->kappa_lim)
         add_violation(out, (phf_fabs(fr.kappa) - c->kappa_lim) / c->x->kappa_max);
     if (!limits && !radar) return;
@@ -353,6 +405,7 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     c.n_near = 0;
     for (q = 0; q < map->n_radars; ++q)
         if (radar_near(seg, &map->radar[q], f->safety_radius)) c.near[c.n_near++] = q;
+    if (c.n_near > 0) set_power_forms(&c);
     lim_mask = limit_pieces(&c, n_pieces);
     rad_mask = radar_pieces(&c, n_pieces);
     for (p = 0; p < n_pieces; ++p) {

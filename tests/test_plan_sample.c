@@ -90,7 +90,10 @@ START_TEST(test_screened_sums_equal_full_sums)
         sample_all(&x, &seg, &full);
         ck_assert_int_eq(fast.violated, full.violated);
         ck_assert_rel(fast.violation, full.violation, 1e-12);
-        ck_assert_rel(fast.radar, full.radar, 1e-12);
+        /* Positions come from the power form there, de Casteljau here: the
+         * same to ~1e-15 of the segment's extent, which 1 / d^4 amplifies
+         * by 4 (extent / d) near a radar's centre. */
+        ck_assert_rel(fast.radar, full.radar, 1e-10);
         n_violated += full.violated;
         n_radar += full.radar > 0.0;
         n_clean += !full.violated && full.radar == 0.0;
