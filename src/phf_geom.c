@@ -3,7 +3,9 @@
  * Bezier clearance by de Casteljau branch and bound, graded violations and
  * the radar cost (closed form on segments, Gauss-Legendre on curves).
  */
+#include <string.h>
 #include "phf/phf_geom.h"
+#include "phf_internal_geom.h"
 
 size_t phf_sizeof_rect(void) { return sizeof(phf_rect); }
 size_t phf_sizeof_radar(void) { return sizeof(phf_radar); }
@@ -395,8 +397,11 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
  * cone at q, so the line n.(x - q) = 0 supports the rectangle, and every
  * point y has signed distance >= n.(y - q) (outside: the distance to the
  * rectangle is at least that to the line; inside: the depth is at most
- * that below the line); so min_i n.(p_i - q) bounds it over the hull. */
-static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box)
+ * that below the line); so min_i n.(p_i - q) bounds it over the hull.
+ * The cheap box bound comes first: when it already reaches `enough` (the
+ * caller's threshold) it is returned alone, since the separation could
+ * only raise it and the caller needs no more. */
+static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough)
 {
     phf_real lb, cx = PHF_R(0.0), cy = PHF_R(0.0), vx, vy, len;
     aabb b;
@@ -408,6 +413,7 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
     }
     b = points_box(p, n);
     lb = box_rect_sdist_lower(&b, box);
+    if (lb >= enough) return lb;
     for (i = 0; i < n; ++i) { cx += p[i].x; cy += p[i].y; }
     cx /= (phf_real)n; cy /= (phf_real)n;
     vx = cx - phf_clamp(cx, box->xmin, box->xmax);
@@ -423,17 +429,40 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
     return lb;
 }
 
-/* A piece of the curve on the stack: its parameter range only (the control
- * points are recomputed from the curve's when the piece is examined, which
- * keeps the stack at ~30 bytes a piece). */
+/* De Casteljau at t = 1/2, in place: p becomes the left half and, when
+ * right is not NULL, right[] the right half (one triangle of midpoints
+ * gives both; the halves share the middle point and keep the parent's end
+ * points exactly).  p[k] is the first point of level k, so the triangle
+ * overwrites p from the back: level k's points are p[k..n-1]. */
+static void bez_halve(phf_vec2 *p, int n, phf_vec2 *right)
+{
+    int i, k;
+    if (right) right[n - 1] = p[n - 1];
+    for (k = 1; k < n; ++k) {
+        for (i = n - 1; i >= k; --i)
+            p[i] = phf_v2(PHF_R(0.5) * (p[i - 1].x + p[i].x), PHF_R(0.5) * (p[i - 1].y + p[i].y));
+        if (right) right[n - 1 - k] = p[n - 1];
+    }
+}
+
+/* A piece of the curve on the stack: its parameter range.  The search is
+ * depth-first, left half first, so a split's left half is examined next
+ * with the control points the split just made, and the stack holds at most
+ * one pending right half per depth.  The right halves of the first
+ * keep_depth levels keep their control points in a small array, one slot
+ * per depth (BB_KEEP_POINTS points in all: 6 levels of a quintic, the
+ * planner's screening depth); deeper ones are recomputed from the curve's
+ * control points when their turn comes (bez_restrict), which keeps the
+ * stack at ~30 bytes a piece beyond the kept levels. */
+#define BB_KEEP_POINTS 36
 typedef struct bb_piece { phf_real t0, t1; int depth; } bb_piece;
 
-static phf_real piece_lower(int kind, const phf_vec2 *ctrl, int n, const bb_piece *pc, const phf_rect *box,
-                            phf_real slack)
+static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const phf_vec2 *kept, int keep_depth,
+                         phf_vec2 *p)
 {
-    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS];
-    bez_restrict(ctrl, n, pc->t0, pc->t1, p);
-    return measure_lower(kind, p, n, box) - slack;   /* certified: minus the rounding allowance */
+    if (pc->depth == 0) memcpy(p, ctrl, (size_t)n * sizeof *p);
+    else if (pc->depth <= keep_depth) memcpy(p, kept + (pc->depth - 1) * n, (size_t)n * sizeof *p);
+    else bez_restrict(ctrl, n, pc->t0, pc->t1, p);
 }
 
 /* One branch and bound of a measure over a curve against one box.
@@ -449,18 +478,19 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
                              phf_curve_check *out)
 {
     bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
+    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
     phf_real stop_below = decide ? r : -PHF_GEOM_FAR, clear_at = decide ? r : PHF_GEOM_FAR;
-    int top = 1, i;
+    int top = 1, i, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
     stack[0].t0 = PHF_R(0.0);
     stack[0].t1 = PHF_R(1.0);
     stack[0].depth = 0;
     while (top > 0) {
         bb_piece cur = stack[--top];
-        phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS];
         phf_real v0, v1, lb, thresh, mid;
         int settled, stuck;
         out->pieces += 1;
-        bez_restrict(ctrl, n, cur.t0, cur.t1, p);
+        if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
+        known = 0;
         /* The end points of a piece lie on the curve (the curve's own ends exactly). */
         if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
         if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
@@ -468,20 +498,23 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         v1 = measure_point(kind, p[n - 1], box);
         if (v0 < out->upper) { out->upper = v0; out->t = cur.t0; out->rect = box_index; }
         if (v1 < out->upper) { out->upper = v1; out->t = cur.t1; out->rect = box_index; }
-        lb = measure_lower(kind, p, n, box) - slack;
+        thresh = phf_min(clear_at, out->upper - tol);
         if (out->upper < stop_below) {
             /* Violated: the bounds of what is left, then stop. */
             out->verdict = PHF_VERDICT_VIOLATED;
-            out->lower = phf_min(out->lower, lb);
-            for (i = 0; i < top; ++i)
-                out->lower = phf_min(out->lower, piece_lower(kind, ctrl, n, &stack[i], box, slack));
+            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR) - slack);
+            for (i = 0; i < top; ++i) {
+                piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
+                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR) - slack);
+            }
             return;
         }
+        /* certified: minus the rounding allowance */
+        lb = measure_lower(kind, p, n, box, thresh + slack) - slack;
         /* Dismissed when settled; when only the rounding allowance keeps it
          * open (further bisection cannot help: a graze) it is settled too
          * in the search for the minimum, undecided in a yes/no test, as it
          * is at the depth and work limits. */
-        thresh = phf_min(clear_at, out->upper - tol);
         settled = lb >= thresh;
         stuck = !settled && lb + PHF_R(2.0) * slack >= thresh;
         if (stuck && !decide) settled = 1;      /* the minimum to within tol + 2 slack */
@@ -490,8 +523,11 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
             out->lower = phf_min(out->lower, lb);
             continue;
         }
-        /* Right half below, left half on top: the search runs along t. */
+        /* Right half below, left half on top: the search runs along t.  The
+         * left half is examined next with the points made here. */
         mid = PHF_R(0.5) * (cur.t0 + cur.t1);
+        bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
+        known = 1;
         stack[top].t0 = mid; stack[top].t1 = cur.t1;
         stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
         stack[top].depth = stack[top + 1].depth = cur.depth + 1;
@@ -511,35 +547,81 @@ static phf_status check_curve_args(const phf_threat_map *map, const phf_vec2 *ct
     return PHF_OK;
 }
 
+/* The rounding allowance of a search against rc: the larger of the curve's
+ * (curve_slack) and the rectangle's own (allowance() of its coordinates). */
+static phf_real rect_allowance(const phf_rect *rc, phf_real curve_slack)
+{
+    phf_real m = phf_max(phf_max(phf_fabs(rc->xmin), phf_fabs(rc->ymin)), phf_max(phf_fabs(rc->xmax), phf_fabs(rc->ymax)));
+    return phf_max(curve_slack, ALLOWANCE_REL * phf_max(m, PHF_R(1.0)));
+}
+
+/* The rectangle's lower bound from the control points' box, minus the
+ * rounding allowance s. */
+static phf_real rect_box_lower(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real *s)
+{
+    *s = rect_allowance(rc, curve_slack);
+    return box_rect_sdist_lower(b, rc) - *s;
+}
+
+/* rect_box_lower(b, rc, curve_slack) >= r, decided without the square root
+ * when one gap alone suffices: the rounded sqrt(gx^2 + gy^2) is never below
+ * the larger gap (sqrt(fl(g * g)) = g, and rounding is monotone). */
+static int box_dismisses(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real r)
+{
+    phf_real gx = phf_max(phf_max(rc->xmin - b->x1, b->x0 - rc->xmax), PHF_R(0.0));
+    phf_real gy = phf_max(phf_max(rc->ymin - b->y1, b->y0 - rc->ymax), PHF_R(0.0));
+    phf_real g = phf_max(gx, gy), s = rect_allowance(rc, curve_slack);
+    if (g - s >= r) return 1;
+    if (!(g > PHF_R(0.0))) return 0;          /* the boxes meet: the bound is <= 0 - s < r */
+    return phf_sqrt(gx * gx + gy * gy) - s >= r;
+}
+
 /* Clearance (decide = 1, r) or minimum distance (decide = 0, tol) over
  * every rectangle; a rectangle whose distance to the control points' box
- * already settles it is not searched. */
+ * already settles it is not searched.  witnesses = 0 (a clearance verdict
+ * only, for the planner's screen): the end points are measured only
+ * against the rectangles the box does not dismiss, and the call returns as
+ * soon as the verdict cannot be CLEAR; the verdict is the same as with
+ * witnesses = 1, because a dismissed rectangle (box bound - allowance >= r)
+ * is at least that far from the end points, which lie in the box, and
+ * while no end point violates, the threshold of every search is r whatever
+ * the other rectangles' witnesses. */
 static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int n, int decide, phf_real r,
-                           phf_real tol, int max_depth, phf_curve_check *out)
+                           phf_real tol, int max_depth, int witnesses, phf_curve_check *out)
 {
-    phf_real slack = allowance(ctrl, n, NULL, 0), clear_at = decide ? r : PHF_GEOM_FAR;
+    /* open[]: one bit per rectangle the box does not dismiss (witnesses = 0). */
+    unsigned open[(PHF_MAX_OBSTACLES + 31) / 32];
+    phf_real slack = allowance(ctrl, n, NULL, 0), clear_at = decide ? r : PHF_GEOM_FAR, s, d;
     aabb b = points_box(ctrl, n);
-    int i;
+    int i, n_open = 0;
     check_init(out, PHF_GEOM_FAR);
     /* The curve's end points first: a witness (upper bound) for every
      * rectangle, searched or not, and often the violation itself. */
     for (i = 0; i < map->n_rects; ++i) {
-        phf_real v0 = point_rect_sdist(ctrl[0], &map->rect[i]), v1 = point_rect_sdist(ctrl[n - 1], &map->rect[i]);
+        phf_real v0, v1;
+        if (!witnesses) {
+            if (i % 32 == 0) open[i / 32] = 0u;
+            if (box_dismisses(&b, &map->rect[i], slack, r)) continue;
+            open[i / 32] |= 1u << (i % 32);
+            ++n_open;
+        }
+        v0 = point_rect_sdist(ctrl[0], &map->rect[i]);
+        v1 = point_rect_sdist(ctrl[n - 1], &map->rect[i]);
         if (v0 < out->upper) { out->upper = v0; out->t = PHF_R(0.0); out->rect = i; }
         if (v1 < out->upper) { out->upper = v1; out->t = PHF_R(1.0); out->rect = i; }
     }
     if (decide && out->upper < r) out->verdict = PHF_VERDICT_VIOLATED;
+    if (!witnesses && (n_open == 0 || out->verdict != PHF_VERDICT_CLEAR)) return;
     for (i = 0; i < map->n_rects; ++i) {
         const phf_rect *rc = &map->rect[i];
-        phf_real e[4], s, d;
-        e[0] = rc->xmin; e[1] = rc->ymin; e[2] = rc->xmax; e[3] = rc->ymax;
-        s = phf_max(slack, allowance(ctrl, 0, e, 4));
-        d = box_rect_sdist_lower(&b, rc) - s;
+        if (!witnesses && !(open[i / 32] & (1u << (i % 32)))) continue;
+        d = rect_box_lower(&b, rc, slack, &s);
         if (out->verdict == PHF_VERDICT_VIOLATED || d >= phf_min(clear_at, out->upper - tol)) {
             out->lower = phf_min(out->lower, d);
             continue;
         }
         branch_and_bound(MEASURE_RECT, ctrl, n, rc, i, decide, r, tol, max_depth, s, out);
+        if (!witnesses && out->verdict != PHF_VERDICT_CLEAR) return;
     }
 }
 
@@ -549,7 +631,7 @@ phf_status phf_bezier_clearance(const phf_threat_map *map, const phf_vec2 *ctrl,
     phf_status st = check_curve_args(map, ctrl, n_ctrl, r, max_depth, out);
     if (st != PHF_OK) return st;
     if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    curve_vs_rects(map, ctrl, n_ctrl, 1, r, PHF_R(0.0), max_depth, out);
+    curve_vs_rects(map, ctrl, n_ctrl, 1, r, PHF_R(0.0), max_depth, 1, out);
     return PHF_OK;
 }
 
@@ -559,23 +641,56 @@ phf_status phf_bezier_min_distance(const phf_threat_map *map, const phf_vec2 *ct
     phf_status st = check_curve_args(map, ctrl, n_ctrl, tol, max_depth, out);
     if (st != PHF_OK) return st;
     if (tol < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    curve_vs_rects(map, ctrl, n_ctrl, 0, PHF_R(0.0), tol, max_depth, out);
+    curve_vs_rects(map, ctrl, n_ctrl, 0, PHF_R(0.0), tol, max_depth, 1, out);
     return PHF_OK;
+}
+
+/* The area test.  Most curves are settled by their control points alone
+ * (the slack is concave): that first piece of the branch and bound is done
+ * here directly, with the same results. */
+static void curve_in_area(const phf_threat_map *map, const phf_vec2 *ctrl, int n, phf_real margin, int max_depth,
+                          phf_curve_check *out)
+{
+    phf_rect area;
+    phf_real slack = allowance(ctrl, n, map->area, 4), v0 = area_slack(map, ctrl[0]), v1 = area_slack(map, ctrl[n - 1]);
+    phf_real lb = phf_min(v0, v1);
+    int i;
+    for (i = 1; i < n - 1; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
+    lb -= slack;
+    if (lb >= margin) {
+        check_init(out, v0);
+        if (v1 < v0) { out->upper = v1; out->t = PHF_R(1.0); }
+        out->lower = lb;
+        out->pieces = 1;
+        return;
+    }
+    area.xmin = map->area[0]; area.ymin = map->area[1];
+    area.xmax = map->area[2]; area.ymax = map->area[3];
+    area.type = PHF_RECT_OBSTACLE;
+    check_init(out, PHF_GEOM_FAR);
+    branch_and_bound(MEASURE_AREA, ctrl, n, &area, -1, 1, margin, PHF_R(0.0), max_depth, slack, out);
 }
 
 phf_status phf_bezier_in_area(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real margin,
                               int max_depth, phf_curve_check *out)
 {
-    phf_rect area;
     phf_status st = check_curve_args(map, ctrl, n_ctrl, margin, max_depth, out);
     if (st != PHF_OK) return st;
-    area.xmin = map->area[0]; area.ymin = map->area[1];
-    area.xmax = map->area[2]; area.ymax = map->area[3];
-    area.type = PHF_RECT_OBSTACLE;
-    check_init(out, PHF_GEOM_FAR);
-    branch_and_bound(MEASURE_AREA, ctrl, n_ctrl, &area, -1, 1, margin, PHF_R(0.0), max_depth,
-                     allowance(ctrl, n_ctrl, map->area, 4), out);
+    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, out);
     return PHF_OK;
+}
+
+int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
+                            phf_real margin, int max_depth)
+{
+    phf_curve_check cc;
+    if (!map || check_ctrl(ctrl, n_ctrl) != PHF_OK || !phf_isfinite(r) || !phf_isfinite(margin) ||
+        r < PHF_R(0.0) || max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH)
+        return 0;
+    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
+    if (cc.verdict != PHF_VERDICT_CLEAR) return 0;
+    curve_vs_rects(map, ctrl, n_ctrl, 1, r, PHF_R(0.0), max_depth, 0, &cc);
+    return cc.verdict == PHF_VERDICT_CLEAR;
 }
 
 /* ---- Graded violation -------------------------------------------------------- */
@@ -631,25 +746,22 @@ static void viol_end(const phf_threat_map *map, const viol_acc *acc, phf_violati
     }
 }
 
-static phf_status check_viol_args(const phf_threat_map *map, phf_real r, phf_real margin,
-                                  const phf_violation *out)
+static phf_status check_viol_nums(phf_real r, phf_real margin)
 {
-    phf_status st;
-    if (!out) return PHF_E_NULL;
-    if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_isfinite(r) || !phf_isfinite(margin)) return PHF_E_NONFINITE;
     if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
     return PHF_OK;
 }
 
-phf_status phf_polyline_violation(const phf_threat_map *map, const phf_vec2 *pts, int n_pts, phf_real r,
-                                  phf_real margin, phf_violation *out)
+phf_status phf_polyline_violation_trusted(const phf_threat_map *map, const phf_vec2 *pts, int n_pts, phf_real r,
+                                          phf_real margin, phf_violation *out)
 {
     viol_acc acc;
     aabb box;
     int i;
-    phf_status st = check_viol_args(map, r, margin, out);
-    if (st != PHF_OK) return st;
+    phf_status st;
+    if (!out) return PHF_E_NULL;
+    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
     if ((st = check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
     box = points_box(pts, n_pts);
     viol_begin(map, &box, r, &acc);
@@ -663,15 +775,24 @@ phf_status phf_polyline_violation(const phf_threat_map *map, const phf_vec2 *pts
     return PHF_OK;
 }
 
-phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                phf_real margin, int n_chords, phf_violation *out)
+phf_status phf_polyline_violation(const phf_threat_map *map, const phf_vec2 *pts, int n_pts, phf_real r,
+                                  phf_real margin, phf_violation *out)
+{
+    phf_status st = phf_threat_map_validate(map);
+    if (st != PHF_OK) return st;
+    return phf_polyline_violation_trusted(map, pts, n_pts, r, margin, out);
+}
+
+phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
+                                        phf_real margin, int n_chords, phf_violation *out)
 {
     viol_acc acc;
     aabb box;
     phf_vec2 prev;
     int i;
-    phf_status st = check_viol_args(map, r, margin, out);
-    if (st != PHF_OK) return st;
+    phf_status st;
+    if (!out) return PHF_E_NULL;
+    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
     if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
     box = points_box(ctrl, n_ctrl);
@@ -693,6 +814,15 @@ phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
     }
     viol_end(map, &acc, out);
     return PHF_OK;
+}
+
+phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
+                                phf_real margin, int n_chords, phf_violation *out)
+{
+    phf_status st;
+    if (!out) return PHF_E_NULL;
+    if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
+    return phf_bezier_violation_trusted(map, ctrl, n_ctrl, r, margin, n_chords, out);
 }
 
 /* ---- Radar cost: straight segments in closed form ------------------------------

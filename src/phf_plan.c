@@ -34,6 +34,7 @@
 #include <string.h>
 #include "phf/phf_plan.h"
 #include "phf_internal_formation.h"
+#include "phf_internal_geom.h"
 #include "phf_internal_ph.h"
 
 #define PENALTY PHF_R(1000.0)
@@ -190,7 +191,7 @@ static phf_real stage1_fitness(const phf_real *lambda, int dim, void *data)
     stage1_positions(x, lambda);
     for (i = 0; i + 1 < x->n; ++i) len += phf_v2_norm(phf_v2_sub(x->p[i + 1], x->p[i]));
     if (phf_map_radar_cost_polyline(map, x->p, x->n, PHF_PLAN_RADAR_D_MIN, 0, &radar) != PHF_OK) radar = PHF_R(1e300);
-    if (phf_polyline_violation(map, x->p, x->n, r, r, &v) != PHF_OK) {
+    if (phf_polyline_violation_trusted(map, x->p, x->n, r, r, &v) != PHF_OK) {   /* map validated in phf_plan */
         v.rect_total = PHF_R(1e6); v.area_worst = PHF_R(0.0); v.rect_worst = PHF_R(1.0);
     }
     x->cost.length = len;
@@ -504,11 +505,8 @@ static void sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, sample
 #define SCREEN_DEPTH 6
 static int surely_clear(const phf_threat_map *map, const phf_ph5 *seg, phf_real r)
 {
-    phf_curve_check cc;
-    if (phf_bezier_clearance(map, seg->p, 6, r, SCREEN_DEPTH, &cc) != PHF_OK || cc.verdict != PHF_VERDICT_CLEAR)
-        return 0;
-    return phf_bezier_in_area(map, seg->p, 6, PHF_R(0.0), SCREEN_DEPTH, &cc) == PHF_OK &&
-           cc.verdict == PHF_VERDICT_CLEAR;
+    /* phf_bezier_clearance and phf_bezier_in_area's verdicts; the map was validated in phf_plan */
+    return phf_bezier_surely_clear(map, seg->p, 6, r, PHF_R(0.0), SCREEN_DEPTH);
 }
 
 /* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
@@ -535,8 +533,8 @@ static phf_real evaluate_path(phf_plan_scratch *x)
         bend += e;
         if (surely_clear(map, seg, r + CLEARANCE_MARGIN)) {
             /* nothing to add */
-        } else if (phf_bezier_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0),
-                                        x->np_seg, &v) == PHF_OK) {
+        } else if (phf_bezier_violation_trusted(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0),
+                                                x->np_seg, &v) == PHF_OK) {
             if (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0)) {
                 sums.violated = 1;
                 sums.violation += (v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3));

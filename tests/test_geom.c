@@ -3,6 +3,7 @@
  * against dense sampling, radar cost against adaptive quadrature. */
 #include "check_util.h"
 #include "phf/phf_geom.h"
+#include "../src/phf_internal_geom.h"   /* the planner's screen and trusted-map variants */
 
 /* Relative to the larger magnitude only (for values far below 1). */
 #define assert_relative(a, b, rtol) \
@@ -497,6 +498,118 @@ START_TEST(bezier_in_area_against_sampling)
 }
 END_TEST
 
+/* The planner's screen (phf_bezier_surely_clear) skips witnesses and stops
+ * early: it must give exactly the verdicts of the two public tests, on
+ * curves of every degree, maps whose rectangles hug the curve (so that the
+ * subdivision runs, at depths below and beyond the levels whose control
+ * points are kept) or lie far, and never say clear when dense sampling
+ * finds the curve closer than r or outside the area. */
+static void rect_near_curve(phf_rng *g, const phf_vec2 *p, int n, double r, phf_rect *out)
+{
+    double x, y, w = test_uniform(g, 0.0, 2.0), h = test_uniform(g, 0.0, 2.0), gap = r + test_uniform(g, -0.3, 0.3);
+    bez(p, n, test_uniform(g, 0.0, 1.0), &x, &y, NULL, NULL);
+    switch (phf_rng_below(g, 4)) {
+    case 0: *out = rect(x + gap, y - h / 2, x + gap + w, y + h / 2); break;
+    case 1: *out = rect(x - gap - w, y - h / 2, x - gap, y + h / 2); break;
+    case 2: *out = rect(x - w / 2, y + gap, x + w / 2, y + gap + h); break;
+    default: *out = rect(x - w / 2, y - gap - h, x + w / 2, y - gap); break;
+    }
+}
+
+/* Up to 8 rectangles, half of them about r from the curve. */
+static void map_around_curve(phf_rng *g, const phf_vec2 *p, int n, double r, phf_threat_map *m)
+{
+    int j;
+    empty_map(m);
+    m->n_rects = (int)phf_rng_below(g, 9);
+    for (j = 0; j < m->n_rects; ++j) {
+        if (phf_rng_below(g, 2)) rect_near_curve(g, p, n, r, &m->rect[j]);
+        else m->rect[j] = random_rect(g);
+    }
+}
+
+START_TEST(screen_gives_the_verdicts_of_the_full_tests)
+{
+    static const int depths[4] = { 0, 2, 6, 12 };
+    phf_rng g;
+    phf_threat_map m;
+    int i, j, k, agree[2] = { 0, 0 }, searched = 0;
+    phf_rng_seed(&g, 41u, 3u);
+    for (i = 0; i < 3000; ++i) {
+        phf_vec2 p[8];
+        phf_curve_check c, a;
+        int n = 2 + (int)phf_rng_below(&g, 7), depth = depths[i % 4], full, fast;
+        double r = i % 7 == 0 ? 0.0 : test_uniform(&g, 0.0, 1.0), margin = test_uniform(&g, -0.5, 1.0);
+        random_curve(&g, p, n);
+        map_around_curve(&g, p, n, r, &m);
+        ck_assert_ok(phf_bezier_clearance(&m, p, n, r, depth, &c));
+        ck_assert_ok(phf_bezier_in_area(&m, p, n, margin, depth, &a));
+        full = c.verdict == PHF_VERDICT_CLEAR && a.verdict == PHF_VERDICT_CLEAR;
+        fast = phf_bezier_surely_clear(&m, p, n, r, margin, depth);
+        ck_assert_msg(fast == full, "case %d: screen %d, full tests %d (clearance %d, area %d)", i, fast, full,
+                      c.verdict, a.verdict);
+        agree[full] += 1;
+        if (c.pieces > 0) ++searched;
+        if (fast) {
+            double x, y;
+            for (k = 0; k <= 2000; ++k) {
+                bez(p, n, k / 2000.0, &x, &y, NULL, NULL);
+                ck_assert(fmin(fmin(x + 10, 10 - x), fmin(y + 10, 10 - y)) >= margin);
+                for (j = 0; j < m.n_rects; ++j) ck_assert(sd_edges(x, y, &m.rect[j]) >= r);
+            }
+        }
+    }
+    ck_assert_int_gt(agree[0], 500);
+    ck_assert_int_gt(agree[1], 500);
+    ck_assert_int_gt(searched, 500);
+    /* Bad arguments: not clear. */
+    empty_map(&m);
+    {
+        phf_vec2 p[2] = { { 0.0, 0.0 }, { 1.0, 1.0 } };
+        ck_assert_int_eq(phf_bezier_surely_clear(&m, p, 2, 0.1, 0.0, 6), 1);
+        ck_assert_int_eq(phf_bezier_surely_clear(&m, p, 1, 0.1, 0.0, 6), 0);
+        ck_assert_int_eq(phf_bezier_surely_clear(&m, p, 2, -0.1, 0.0, 6), 0);
+        ck_assert_int_eq(phf_bezier_surely_clear(&m, p, 2, 0.1, 0.0, PHF_GEOM_MAX_DEPTH + 1), 0);
+        ck_assert_int_eq(phf_bezier_surely_clear(NULL, p, 2, 0.1, 0.0, 6), 0);
+        p[1].x = NAN;
+        ck_assert_int_eq(phf_bezier_surely_clear(&m, p, 2, 0.1, 0.0, 6), 0);
+    }
+}
+END_TEST
+
+/* The planner's variants for a validated map give the public functions' values. */
+static void same_violation(const phf_violation *a, const phf_violation *b)
+{
+    ck_assert(!(a->rect_worst < b->rect_worst) && !(a->rect_worst > b->rect_worst));
+    ck_assert(!(a->rect_total < b->rect_total) && !(a->rect_total > b->rect_total));
+    ck_assert(!(a->area_worst < b->area_worst) && !(a->area_worst > b->area_worst));
+    ck_assert_int_eq(a->rect, b->rect);
+}
+
+START_TEST(trusted_violations_match_the_public_ones)
+{
+    phf_rng g;
+    phf_threat_map m;
+    phf_violation v, w;
+    int i;
+    phf_rng_seed(&g, 43u, 1u);
+    for (i = 0; i < 300; ++i) {
+        phf_vec2 p[8];
+        int n = 2 + (int)phf_rng_below(&g, 7);
+        double r = test_uniform(&g, 0.0, 1.0), margin = test_uniform(&g, -0.5, 1.0);
+        random_curve(&g, p, n);
+        map_around_curve(&g, p, n, r, &m);
+        ck_assert_ok(phf_bezier_violation(&m, p, n, r, margin, 40, &v));
+        ck_assert_ok(phf_bezier_violation_trusted(&m, p, n, r, margin, 40, &w));
+        same_violation(&v, &w);
+        ck_assert_ok(phf_polyline_violation(&m, p, n, r, margin, &v));
+        ck_assert_ok(phf_polyline_violation_trusted(&m, p, n, r, margin, &w));
+        same_violation(&v, &w);
+    }
+    ck_assert_int_eq(phf_bezier_violation_trusted(&m, NULL, 2, 0.1, 0.0, 4, &v), PHF_E_NULL);
+}
+END_TEST
+
 /* ---- Graded violation --------------------------------------------------------- */
 START_TEST(violation_is_the_exact_penetration_depth)
 {
@@ -967,6 +1080,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, grazing_curves);
     tcase_add_test(tc, signed_clearance_reports_the_depth);
     tcase_add_test(tc, bezier_in_area_against_sampling);
+    tcase_add_test(tc, screen_gives_the_verdicts_of_the_full_tests);
+    tcase_add_test(tc, trusted_violations_match_the_public_ones);
     tcase_add_test(tc, violation_is_the_exact_penetration_depth);
     tcase_add_test(tc, bezier_violation_is_the_inscribed_polyline_and_agrees_with_the_certificate);
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);

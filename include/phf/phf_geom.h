@@ -71,7 +71,9 @@ PHF_API size_t phf_sizeof_threat_map(void);
  * radii > 0, 0 <= n_rects <= PHF_MAX_OBSTACLES, 0 <= n_radars <=
  * PHF_MAX_RADARS (else PHF_E_CAPACITY), every rect type a phf_rect_type.
  * Rectangles and radars need not lie inside the area.  Every function below
- * that takes a map validates it first. */
+ * that takes a map validates it first (the planner, which validates its
+ * scenario once per plan, uses internal variants that skip this:
+ * src/phf_internal_geom.h). */
 PHF_API PHF_WARN_UNUSED phf_status phf_threat_map_validate(const phf_threat_map *map);
 
 /* ---- Exact distances ----------------------------------------------------
@@ -133,7 +135,8 @@ PHF_API PHF_WARN_UNUSED phf_status phf_segment_clearance(const phf_threat_map *m
 /* The certified test for a Bezier curve given by n_ctrl (2 ..
  * PHF_GEOM_MAX_BEZIER_POINTS) control points, bisecting at most max_depth
  * (0 .. PHF_GEOM_MAX_DEPTH) times and examining at most PHF_GEOM_MAX_PIECES
- * subcurves.  The curve's end points are measured first (a violation there
+ * subcurves (halved by de Casteljau at 1/2; the control points of the
+ * shallow pieces are reused, not recomputed).  The curve's end points are measured first (a violation there
  * ends the test); rectangles whose distance to the control points'
  * bounding box is >= r are then dismissed at once.  Stops at the first violation found;
  * never says CLEAR for a curve that comes closer than r to a rectangle.
