@@ -2,7 +2,7 @@
  * candidates between the threat field and the area boundary, inset corners
  * (see phf_graph.h, Part 2). */
 #include "phf/phf_graph.h"
-#include "phf_internal_graph.h"
+#include "phf_internal_screen.h"
 
 /* Number of threats (rectangles, then radars). */
 static int n_threats(const phf_threat_map *map) { return map->n_rects + map->n_radars; }
@@ -49,28 +49,32 @@ static phf_real reach(const phf_threat_map *map, int k, phf_vec2 u, phf_real cle
     return b + phf_sqrt(phf_max(b * b - c, PHF_R(0.0)));
 }
 
-/* Every point of the segment p-q keeps clearance rs from every rectangle and
+/* Every point of the segment p-q keeps clearance rs from every rectangle
+ * (of near[0 .. n_near - 1] when near is not NULL: see shrink_to_free) and
  * from the area boundary; the latter up to 1e-9 km, so that the rounding of
  * "area side + rs" (the inset corners and boundary ends) does not reject a
- * point placed there on purpose.  p == q tests a point. */
-static int span_free(const phf_threat_map *map, phf_vec2 p, phf_vec2 q, phf_real rs)
+ * point placed there on purpose.  p == q tests a point.  The map was
+ * checked by phf_candidates_build. */
+static int span_free(const phf_threat_map *map, phf_vec2 p, phf_vec2 q, phf_real rs, const short *near, int n_near)
 {
-    return phf_graph_segment_free(map, p, q, rs, rs - PHF_R(1e-9));
+    return phf_screen_segment_free(map, p, q, rs, rs - PHF_R(1e-9), near, n_near);
 }
 
 /* Moves *end towards the free point p until the segment p-*end is free:
  * "free" is monotone in the length of a segment from p (the rectangles and
  * the outside of the area are convex), so bisection finds the farthest
- * free point, to 2^-60 of |*end - p|. */
+ * free point, to 2^-60 of |*end - p|.  Every segment tried lies in the box
+ * of p and *end, so only the rectangles near that box are tested. */
 static void shrink_to_free(const phf_threat_map *map, phf_vec2 p, phf_vec2 *end, phf_real rs)
 {
+    short near[PHF_MAX_OBSTACLES];
     phf_vec2 d = phf_v2_sub(*end, p);
     phf_real lo = PHF_R(0.0), hi = PHF_R(1.0);
-    int it;
-    if (span_free(map, p, *end, rs)) return;
+    int it, n_near = phf_screen_near_rects(map, p, *end, rs, near);
+    if (span_free(map, p, *end, rs, near, n_near)) return;
     for (it = 0; it < 60; ++it) {
         phf_real mid = PHF_R(0.5) * (lo + hi);
-        if (span_free(map, p, phf_v2_add(p, phf_v2_scale(d, mid)), rs)) lo = mid;
+        if (span_free(map, p, phf_v2_add(p, phf_v2_scale(d, mid)), rs, near, n_near)) lo = mid;
         else hi = mid;
     }
     *end = phf_v2_add(p, phf_v2_scale(d, lo));
@@ -112,7 +116,7 @@ static phf_status edge_candidate(const phf_threat_map *map, int i, int j, phf_re
     a = phf_v2_add(ci, phf_v2_scale(u, si));
     b = phf_v2_add(ci, phf_v2_scale(u, sj));
     p = phf_v2_add(ci, phf_v2_scale(u, sp));
-    if (!span_free(map, p, p, rs)) return PHF_OK;
+    if (!span_free(map, p, p, rs, NULL, 0)) return PHF_OK;
     /* Other rectangles (or the area boundary) may cut into [a, b]. */
     shrink_to_free(map, p, &a, rs);
     shrink_to_free(map, p, &b, rs);
@@ -184,7 +188,7 @@ phf_status phf_candidates_build(const phf_threat_map *map, phf_real safety_radiu
     for (e = 0; e < 4 && st == PHF_OK; ++e) {
         phf_vec2 c = phf_v2(e & 1 ? map->area[2] - safety_radius : map->area[0] + safety_radius,
                             e & 2 ? map->area[3] - safety_radius : map->area[1] + safety_radius);
-        if (span_free(map, c, c, safety_radius))
+        if (span_free(map, c, c, safety_radius, NULL, 0))
             st = push(out, c, c, PHF_R(0.0), PHF_VERTEX_CORNER, -1, -1);
     }
     if (st != PHF_OK) out->n = 0;

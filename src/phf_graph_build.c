@@ -2,33 +2,23 @@
  * candidates; Eq. 19 edge costs) and its cheapest path (see phf_graph.h,
  * Part 3). */
 #include "phf/phf_graph.h"
-#include "phf_internal_graph.h"
+#include "phf_internal_screen.h"
 
 enum { V_START = 0, V_GOAL = 1, V_LEAD_OUT = 2, V_LEAD_IN = 3, V_FIRST_CANDIDATE = 4 };
-
-int phf_graph_segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real rs, phf_real margin)
-{
-    phf_curve_check chk;
-    if (phf_segment_in_area(map, a, b, margin, &chk) != PHF_OK || chk.verdict != PHF_VERDICT_CLEAR) return 0;
-    return phf_segment_clearance(map, a, b, rs, &chk) == PHF_OK && chk.verdict == PHF_VERDICT_CLEAR;
-}
 
 /* The straight segment a-b lies in the area and keeps safety radius rs
  * from every rectangle: an edge may exist. */
 static int segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real rs)
 {
-    return phf_graph_segment_free(map, a, b, rs, PHF_R(0.0));
+    return phf_screen_segment_free(map, a, b, rs, PHF_R(0.0), NULL, 0);
 }
 
-/* w_length * d + w_radar * R of the segment a-b (Eq. 19 without J_safe). */
+/* w_length * d + w_radar * R of the segment a-b (Eq. 19 without J_safe);
+ * R as phf_map_radar_cost_polyline gives it (the map is checked once, by
+ * phf_graph_build). */
 static phf_real segment_cost(const phf_threat_map *map, const phf_graph_params *prm, phf_vec2 a, phf_vec2 b)
 {
-    phf_vec2 pts[2];
-    phf_real radar = PHF_R(0.0);
-    pts[0] = a;
-    pts[1] = b;
-    if (prm->w_radar > PHF_R(0.0) && phf_map_radar_cost_polyline(map, pts, 2, prm->radar_d_min, 0, &radar) != PHF_OK)
-        radar = PHF_R(0.0); /* cannot happen: the map and the points are checked */
+    phf_real radar = prm->w_radar > PHF_R(0.0) ? phf_screen_segment_radar(map, a, b, prm->radar_d_min) : PHF_R(0.0);
     return prm->w_length * phf_v2_norm(phf_v2_sub(b, a)) + prm->w_radar * radar;
 }
 

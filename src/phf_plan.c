@@ -5,7 +5,9 @@
  *
  * Choices the paper leaves open, and ours:
  *  - Stage 1 fitness: Eq. 19's terms on the polyline through the waypoints,
- *    1 / (alpha L + gamma R + penalty), R in closed form on each leg.
+ *    1 / (alpha L + gamma R + penalty), R in closed form on each leg; each
+ *    leg is measured only against the threats near the box its waypoints
+ *    can slide in (phf_leg_screen, built once per plan).
  *  - Stage 2 particle: (m_0, m_1, chi_1, ..., m_{n-2}, chi_{n-2}, m_{n-1}):
  *    the tangent modulus at every waypoint and the heading at every interior
  *    one (start and goal headings are given).  Ranges: m_i in
@@ -35,6 +37,7 @@
 #include "phf/phf_plan.h"
 #include "phf_internal_formation.h"
 #include "phf_internal_ph.h"
+#include "phf_internal_screen.h"
 
 #define PENALTY PHF_R(1000.0)
 /* G2: per leg whose curvature rate steps; below PENALTY, so that a path
@@ -184,15 +187,16 @@ static phf_real stage1_fitness(const phf_real *lambda, int dim, void *data)
     const phf_threat_map *map = &x->sc->map;
     phf_real r = x->sc->formation.safety_radius;
     phf_violation v;
-    phf_real radar = PHF_R(0.0), len = PHF_R(0.0), turn;
+    phf_real radar, len = PHF_R(0.0), turn;
     int i;
     (void)dim;
     stage1_positions(x, lambda);
     for (i = 0; i + 1 < x->n; ++i) len += phf_v2_norm(phf_v2_sub(x->p[i + 1], x->p[i]));
-    if (phf_map_radar_cost_polyline(map, x->p, x->n, PHF_PLAN_RADAR_D_MIN, 0, &radar) != PHF_OK) radar = PHF_R(1e300);
-    if (phf_polyline_violation(map, x->p, x->n, r, r, &v) != PHF_OK) {
-        v.rect_total = PHF_R(1e6); v.area_worst = PHF_R(0.0); v.rect_worst = PHF_R(1.0);
-    }
+    /* phf_map_radar_cost_polyline (closed form) and phf_polyline_violation
+     * of the polyline, leg by leg against the few threats near each leg
+     * (the map was checked once, by phf_plan). */
+    radar = phf_leg_screen_radar(&x->screen, map, x->p, PHF_PLAN_RADAR_D_MIN);
+    phf_leg_screen_violation(&x->screen, map, x->p, r, &v);
     x->cost.length = len;
     x->cost.bending = PHF_R(0.0);
     x->cost.radar = radar;
@@ -809,6 +813,7 @@ static phf_status plan_stage1(phf_plan_workspace *ws, phf_plan_result *res)
         ws->problem.upper[k] = PHF_R(1.0);
         guess[k] = phf_clamp(lam, PHF_R(0.0), PHF_R(1.0));
     }
+    phf_leg_screen_build(&x->screen, &x->sc->map, x->a, x->b, x->n, x->sc->formation.safety_radius);
     if ((st = run_stage(ws, 1, stage1_fitness, x->n_slide, guess, res)) != PHF_OK) return st;
     stage1_positions(x, ws->opt_result.x);
     return PHF_OK;

@@ -630,6 +630,62 @@ START_TEST(random_maps_graph_edges_and_paths)
 }
 END_TEST
 
+/* The graph screens rectangles and radars by bounding boxes before the
+ * exact measures: every edge must still be what the public geometry says,
+ * bit for bit -- present exactly when phf_segment_in_area and
+ * phf_segment_clearance clear it, and (away from the lead points' turn
+ * terms) costing w_length d + w_radar phf_map_radar_cost_polyline.  Half
+ * the maps sit on a 0.5 km grid with a safety radius of 0.5 or 1 km, so
+ * that many segments graze a rectangle at exactly the safety radius. */
+START_TEST(graph_edges_equal_the_public_geometry)
+{
+    phf_rng r;
+    int trial, checked = 0, grazes = 0;
+    phf_rng_seed(&r, 77u, 3u);
+    for (trial = 0; trial < 30; ++trial) {
+        phf_threat_map m;
+        int grid = trial % 2, u, v, n, k;
+        phf_graph_params p = default_params(grid ? 0.5 * (double)(1 + phf_rng_below(&r, 2u)) : test_uniform(&r, 0.3, 1.0));
+        phf_vec2 s = phf_v2(test_uniform(&r, 2.0, 8.0), test_uniform(&r, 5.0, 75.0));
+        phf_vec2 gl = phf_v2(test_uniform(&r, 92.0, 98.0), test_uniform(&r, 5.0, 75.0));
+        phf_status st;
+        random_map(&r, &m);
+        if (grid) {
+            for (k = 0; k < m.n_rects; ++k) {
+                m.rect[k].xmin = 0.5 * floor(2.0 * m.rect[k].xmin); m.rect[k].xmax = 0.5 * floor(2.0 * m.rect[k].xmax);
+                m.rect[k].ymin = 0.5 * floor(2.0 * m.rect[k].ymin); m.rect[k].ymax = 0.5 * floor(2.0 * m.rect[k].ymax);
+            }
+            s = phf_v2(0.5 * floor(2.0 * s.x), 0.5 * floor(2.0 * s.y));
+            gl = phf_v2(0.5 * floor(2.0 * gl.x), 0.5 * floor(2.0 * gl.y));
+        }
+        st = phf_graph_build(&m, &p, s, grid ? 0.0 : test_uniform(&r, -0.5, 0.5), gl,
+                             grid ? 0.0 : test_uniform(&r, -0.5, 0.5), &g_graph);
+        if (st == PHF_E_BLOCKED) continue;
+        ck_assert_ok(st);
+        n = g_graph.n;
+        for (u = 2; u < n; ++u)
+            for (v = u + 1; v < n; ++v) {
+                phf_vec2 a = g_graph.vertex[u].p, b = g_graph.vertex[v].p, pts[2];
+                phf_curve_check in, cl;
+                phf_real radar, c = g_graph.cost[u * n + v];
+                int is_free;
+                ck_assert_ok(phf_segment_in_area(&m, a, b, 0.0, &in));
+                ck_assert_ok(phf_segment_clearance(&m, a, b, p.safety_radius, &cl));
+                is_free = in.verdict == PHF_VERDICT_CLEAR && cl.verdict == PHF_VERDICT_CLEAR;
+                if (cl.rect >= 0 && fabs(cl.upper - p.safety_radius) < 1e-12) ++grazes;
+                ck_assert_int_eq(c >= 0.0, is_free);
+                if (!is_free || u < 4) continue;
+                pts[0] = a; pts[1] = b;
+                ck_assert_ok(phf_map_radar_cost_polyline(&m, pts, 2, p.radar_d_min, 0, &radar));
+                ck_assert(c == p.w_length * phf_v2_norm(phf_v2_sub(b, a)) + p.w_radar * radar);
+                ++checked;
+            }
+    }
+    ck_assert_int_gt(checked, 1000);
+    ck_assert_int_gt(grazes, 0);
+}
+END_TEST
+
 START_TEST(path_round_the_outside)
 {
     /* One wall across the field, open only along the area's edges (3 km
@@ -777,6 +833,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, candidates_keep_the_safety_radius);
     tcase_add_test(tc, empty_map_path_by_hand);
     tcase_add_test(tc, random_maps_graph_edges_and_paths);
+    tcase_add_test(tc, graph_edges_equal_the_public_geometry);
     tcase_add_test(tc, path_round_the_outside);
     tcase_add_test(tc, graph_statuses);
     tcase_add_test(tc, capacities);

@@ -352,6 +352,98 @@ START_TEST(uav_samples_cover_the_path_at_dt)
 }
 END_TEST
 
+/* Stage 1's fitness against the public geometry.  The planner screens the
+ * threats leg by leg; an optimiser of the test's own probes the fitness at
+ * random points and the corners of the box, and each value must be what
+ * phf_map_radar_cost_polyline (closed form) and phf_polyline_violation say
+ * of the same polyline: a clean polyline's fitness is exactly
+ * 1 / (alpha L + gamma R), or lower by at least the documented PENALTY
+ * (1000; the room to turn, which the test does not recompute); a violated
+ * one's at most 1 / (alpha L + gamma R + PENALTY x (1 + violation / safety
+ * radius)). */
+typedef struct probe_state { const phf_scenario *sc; const phf_plan_settings *set; int stage, clean, dirty; } probe_state;
+static probe_state g_probe;
+
+static void probe_check(const phf_real *lam, phf_real fit)
+{
+    const phf_scenario *sc = g_probe.sc;
+    const phf_graph_path *gp = &ws.path;
+    phf_vec2 pts[PHF_MAX_WAYPOINTS];
+    phf_violation v;
+    phf_real len = 0.0, radar = 0.0, base, rs = sc->formation.safety_radius;
+    int i, n = 0, k = 0, clean;
+    for (i = 0; i < gp->n; ++i) {
+        const phf_candidate *c = &gp->wp[i];
+        if (c->kind == PHF_VERTEX_LEAD_OUT || c->kind == PHF_VERTEX_LEAD_IN) continue;
+        pts[n] = c->p;
+        if (i > 0 && i + 1 < gp->n && phf_v2_norm(phf_v2_sub(c->b, c->a)) > 0.0)
+            pts[n] = phf_v2_add(c->a, phf_v2_scale(phf_v2_sub(c->b, c->a), lam[k++]));
+        ++n;
+    }
+    for (i = 0; i + 1 < n; ++i) len += phf_v2_norm(phf_v2_sub(pts[i + 1], pts[i]));
+    ck_assert_ok(phf_map_radar_cost_polyline(&sc->map, pts, n, PHF_PLAN_RADAR_D_MIN, 0, &radar));
+    ck_assert_ok(phf_polyline_violation(&sc->map, pts, n, rs, rs, &v));
+    clean = !(v.rect_worst > 0.0) && !(v.area_worst > 0.0);
+    base = g_probe.set->w_length * len + g_probe.set->w_bending * 0.0 + g_probe.set->w_radar * radar;
+    if (clean && fit == 1.0 / (base + 0.0)) {
+        ++g_probe.clean;     /* no penalty: exactly alpha L + gamma R */
+    } else {
+        /* Penalised: the turn room (clean polyline) or the violation. */
+        double pen = 1000.0 * (1.0 + (v.rect_total + v.area_worst) / fmax(rs, 1e-3));
+        ck_assert_msg(fit <= (1.0 + 1e-12) / (base + pen), "fit %.17g, bound %.17g", fit, 1.0 / (base + pen));
+        if (!clean) ++g_probe.dirty;
+    }
+}
+
+static phf_status probe_run(const phf_optimizer *self, const phf_opt_problem *pb, const phf_opt_settings *st,
+                            phf_opt_workspace *w, phf_opt_result *out)
+{
+    phf_rng r;
+    phf_real x[PHF_MAX_DIM];
+    int t, j, stage = ++g_probe.stage;
+    (void)self; (void)st; (void)w;
+    memset(out, 0, sizeof *out);
+    out->dim = pb->dim;
+    out->fitness = phf_opt_worst_fitness();
+    phf_rng_seed(&r, 5u, 7u);
+    /* Stage 2: one evaluation at the heuristic particle, to finish the plan. */
+    for (t = 0; t < (stage == 1 ? 400 : 1); ++t) {
+        phf_real f;
+        for (j = 0; j < pb->dim; ++j) {
+            if (stage != 1) x[j] = pb->x0 ? pb->x0[j] : 0.5 * (pb->lower[j] + pb->upper[j]);
+            else if (t < 4) x[j] = (t >> (j % 2)) & 1 ? pb->upper[j] : pb->lower[j];
+            else x[j] = test_uniform(&r, pb->lower[j], pb->upper[j]);
+        }
+        f = pb->fitness(x, pb->dim, pb->fitness_data);
+        ++out->evaluations;
+        if (stage == 1) probe_check(x, f);
+        if (f > out->fitness || t == 0) { out->fitness = f; memcpy(out->x, x, sizeof x); }
+    }
+    return PHF_OK;
+}
+
+START_TEST(stage1_fitness_equals_the_public_geometry)
+{
+    static const phf_optimizer probe = { "test-probe", NULL, probe_run, NULL };
+    phf_scenario sc;
+    phf_plan_settings set;
+    int i, clean = 0, dirty = 0;
+    for (i = 0; i < PAPER_POSE_COUNT; ++i) {
+        paper_pose_fill[i](&sc, &set);
+        set.optimizer = &probe;
+        memset(&g_probe, 0, sizeof g_probe);
+        g_probe.sc = &sc;
+        g_probe.set = &set;
+        ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+        ck_assert_int_eq(g_probe.stage, 2);
+        clean += g_probe.clean;
+        dirty += g_probe.dirty;
+    }
+    ck_assert_int_gt(clean, 100);
+    ck_assert_int_gt(dirty, 100);
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("plan");
@@ -366,6 +458,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, blocked_unreachable_and_bad_input);
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
+    tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -175,6 +175,24 @@ typedef struct phf_plan_result {
     int rate_steps;
 } phf_plan_result;
 
+/* Stage 1's threat screen (internal, part of the workspace; not an API).
+ * Leg k of the sliding polyline (waypoints k and k + 1) stays, for every
+ * particle, inside the bounding box of its two waypoints' sliding
+ * intervals; only the rectangles closer than the safety radius to that box
+ * and the radars whose disc meets it can add to the leg's violation or
+ * radar cost, so each evaluation tests only those (src/phf_screen.c). */
+typedef struct phf_leg_screen {
+    int n;                                               /* vertices of the polyline */
+    phf_real r;                                          /* clearance, km */
+    int n_rect[PHF_MAX_WAYPOINTS - 1];                   /* per leg: rectangles to test */
+    short rect[PHF_MAX_WAYPOINTS - 1][PHF_MAX_OBSTACLES];
+    int n_near;                                          /* rectangles near some leg, ascending */
+    short near[PHF_MAX_OBSTACLES];
+    int n_leg[PHF_MAX_RADARS];                           /* per radar: legs its disc may reach */
+    short leg[PHF_MAX_RADARS][PHF_MAX_WAYPOINTS - 1];
+    phf_real worst[PHF_MAX_OBSTACLES];                   /* per evaluation, off the stack */
+} phf_leg_screen;
+
 /* Internal state of a planning run (part of the workspace; not an API). */
 typedef struct phf_plan_scratch {
     const struct phf_scenario *sc;
@@ -201,6 +219,7 @@ typedef struct phf_plan_scratch {
     int n_warm;
     phf_optimizer builtin;                   /* the default optimiser, copied */
     phf_ph5_energy_scratch energy;           /* bending-energy quadrature, off the stack */
+    phf_leg_screen screen;                   /* stage 1's rectangles and radars per leg */
 } phf_plan_scratch;
 
 /* Caller-owned workspace: a firmware declares it static.  The graph and the
