@@ -145,32 +145,40 @@ static phf_real penalty_of(phf_real violation_sum, int violated)
  * stage 2 can fly them.  Every leg is also asked to be at least rho long. */
 #define TURN_ROOM PHF_R(1.3)
 
-static phf_real chord_direction(const phf_vec2 *p, int k)
+/* Chord k of the polyline; a chord of zero length points along +x (the
+ * direction atan2(0, 0) = 0 would give it). */
+static phf_vec2 chord_vector(const phf_vec2 *p, int k)
 {
-    return phf_atan2(p[k + 1].y - p[k].y, p[k + 1].x - p[k].x);
+    phf_vec2 d = phf_v2_sub(p[k + 1], p[k]);
+    if (!(phf_fabs(d.x) > PHF_R(0.0)) && !(phf_fabs(d.y) > PHF_R(0.0))) d = phf_v2(PHF_R(1.0), PHF_R(0.0));
+    return d;
 }
 
-static phf_real tangent_length(phf_real turn, phf_real rho)
+/* TURN_ROOM rho tan(min(|phi|, pi - 1e-3) / 2) for the turn phi from
+ * direction u to direction v, with no angle computed: tan(|phi|/2) =
+ * |u x v| / (|u| |v| + u.v), capped at tan_max = tan((pi - 1e-3) / 2)
+ * (a reversal, den = 0, gets the cap).  Stage 1 evaluates this thousands of
+ * times; an atan2 per chord and a sincos per turn cost more than the rest
+ * of its fitness. */
+static phf_real tangent_length(phf_vec2 u, phf_vec2 v, phf_real rho, phf_real tan_max)
 {
-    phf_real half = PHF_R(0.5) * phf_min(phf_fabs(turn), PHF_PI - PHF_R(1e-3));
-    phf_real s, c;
-    phf_sincos(half, &s, &c);
-    return TURN_ROOM * rho * s / c;
+    phf_real num = phf_fabs(phf_v2_cross(u, v)), den = phf_v2_norm(u) * phf_v2_norm(v) + phf_v2_dot(u, v);
+    phf_real t = num >= tan_max * den ? tan_max : num / den;
+    return TURN_ROOM * rho * t;
 }
 
 static phf_real turn_room_violation(const phf_plan_scratch *x)
 {
     const phf_vec2 *p = x->p;
-    phf_real rho = PHF_R(1.0) / x->kappa_max, v = PHF_R(0.0), need_start, prev_dir;
+    phf_real rho = PHF_R(1.0) / x->kappa_max, v = PHF_R(0.0), need_start = PHF_R(0.0);
+    phf_vec2 prev_dir = x->start_dir;
     int k, n = x->n;
-    prev_dir = x->sc->start.heading;
-    need_start = PHF_R(0.0);
     for (k = 0; k + 1 < n; ++k) {
-        phf_real dir = chord_direction(p, k);
-        phf_real next_dir = (k + 2 < n) ? chord_direction(p, k + 1) : x->sc->goal.heading;
+        phf_vec2 dir = chord_vector(p, k);
+        phf_vec2 next_dir = (k + 2 < n) ? chord_vector(p, k + 1) : x->goal_dir;
         phf_real len = phf_v2_norm(phf_v2_sub(p[k + 1], p[k]));
-        phf_real need_here = (k == 0) ? tangent_length(phf_wrap_angle(dir - prev_dir), rho) : need_start;
-        phf_real need_next = tangent_length(phf_wrap_angle(next_dir - dir), rho);
+        phf_real need_here = (k == 0) ? tangent_length(prev_dir, dir, rho, x->tan_max) : need_start;
+        phf_real need_next = tangent_length(dir, next_dir, rho, x->tan_max);
         /* A leg shorter than a turning radius leaves no room to change
          * heading between its ends: count it as short of room too. */
         phf_real need = phf_max(need_here + need_next, rho);
@@ -814,6 +822,12 @@ static phf_status plan_stage1(phf_plan_workspace *ws, phf_plan_result *res)
         guess[k] = phf_clamp(lam, PHF_R(0.0), PHF_R(1.0));
     }
     phf_leg_screen_build(&x->screen, &x->sc->map, x->a, x->b, x->n, x->sc->formation.safety_radius);
+    {   /* The turn room's constants: start and goal directions, the cap. */
+        phf_real s, c;
+        phf_sincos(x->sc->start.heading, &s, &c); x->start_dir = phf_v2(c, s);
+        phf_sincos(x->sc->goal.heading, &s, &c); x->goal_dir = phf_v2(c, s);
+        phf_sincos(PHF_R(0.5) * (PHF_PI - PHF_R(1e-3)), &s, &c); x->tan_max = s / c;
+    }
     if ((st = run_stage(ws, 1, stage1_fitness, x->n_slide, guess, res)) != PHF_OK) return st;
     stage1_positions(x, ws->opt_result.x);
     return PHF_OK;
