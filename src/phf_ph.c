@@ -4,25 +4,55 @@
 #include "phf_internal_complex.h"
 #include "phf_internal_ph.h"
 
-/* Change of arg L(t) = alpha t + beta from t = ta to t = tb, in (-pi, pi]:
- * L moves along a straight line, so the principal angle between the two
- * end values is the continuous change.  Returns 0 on success, -1 if L
- * vanishes at an end (a zero of w: a cusp). */
-static int linear_arg_change(phf_vec2 alpha, phf_vec2 beta, phf_real ta, phf_real tb, phf_real *d)
+/* The rotation of the line L(t) = alpha t + beta from t = ta to t = tb
+ * (ta < tb) as the complex number z = conj(L(ta)) L(tb) (its argument is
+ * the change of arg L, in (-pi, pi]: a line turns by less than pi about a
+ * point off it).  *quarter gets the octant count of that change, in units
+ * of pi/4: 0 (none), +-1 (below pi/2), +-3 (above), 4 (pi), its sign that
+ * of -cross(alpha, beta), which fixes the sense of rotation of the whole
+ * line and is more accurate than the sign of z.y when the line passes
+ * close to the origin (a change near +-pi).  Returns -1 if L vanishes at
+ * an end or exactly inside (a zero of w: a cusp). */
+static int line_rotation(phf_vec2 alpha, phf_vec2 beta, phf_real ta, phf_real tb, phf_vec2 *z, int *quarter)
 {
     phf_vec2 la = phf_v2_add(phf_v2_scale(alpha, ta), beta);
     phf_vec2 lb = phf_v2_add(phf_v2_scale(alpha, tb), beta);
     phf_real na = phf_v2_dot(la, la), nb = phf_v2_dot(lb, lb), aa = phf_v2_dot(alpha, alpha);
     phf_real cr = phf_v2_cross(alpha, beta);
-    if (!(na > PHF_R(0.0)) && !(nb > PHF_R(0.0))) { *d = PHF_R(0.0); return 0; }
+    if (!(na > PHF_R(0.0)) && !(nb > PHF_R(0.0))) {
+        *z = phf_v2(PHF_R(1.0), PHF_R(0.0));
+        *quarter = 0;
+        return 0;
+    }
     if (!(na > PHF_R(0.0)) || !(nb > PHF_R(0.0))) return -1;
     /* Passing exactly through 0 inside (the line through the origin). */
     if (aa > PHF_R(0.0) && !(cr < PHF_R(0.0)) && !(cr > PHF_R(0.0))) {
         phf_real tz = -phf_v2_dot(alpha, beta) / aa;
         if (tz >= ta && tz <= tb) return -1;
     }
-    *d = phf_atan2(phf_v2_cross(la, lb), phf_v2_dot(la, lb));
+    z->x = phf_v2_dot(la, lb);
+    z->y = phf_v2_cross(la, lb);
+    /* z.y = (ta - tb) cr: the line turns clockwise where cr > 0. */
+    if (cr < PHF_R(0.0)) *quarter = z->x < PHF_R(0.0) ? 3 : 1;
+    else if (cr > PHF_R(0.0)) *quarter = z->x < PHF_R(0.0) ? -3 : -1;
+    else *quarter = z->x < PHF_R(0.0) ? 4 : 0;
     return 0;
+}
+
+/* The change of arg of w = L1 L2 / q over a piece where it is monotone,
+ * from one atan2: arg(z1 z2) is the sum d1 + d2 of the two lines' changes
+ * modulo 2 pi, and |d1 + d2| < 2 pi.  Each di is within pi/4 of its octant
+ * centre quarter_i pi/4, so the sum is within pi/2 of (quarter_1 +
+ * quarter_2) pi/4, while the other representatives are 3 pi/2 or more
+ * away: the one within pi of it is the change (rounding moves either by
+ * far less than the pi/2 of slack). */
+static phf_real product_arg_change(phf_vec2 z1, int q1, phf_vec2 z2, int q2)
+{
+    phf_vec2 z = phf_cx_mul(z1, z2);
+    phf_real d = phf_atan2(z.y, z.x), centre = (phf_real)(q1 + q2) * (PHF_PI / PHF_R(4.0));
+    if (d - centre > PHF_PI) d -= PHF_TWO_PI;
+    else if (d - centre < -PHF_PI) d += PHF_TWO_PI;
+    return d;
 }
 
 /* ---- Bernstein polynomials ----------------------------------------------- */
@@ -524,11 +554,12 @@ static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_re
     nk = 1 + quad_roots_unit(kn, &knots[1]);
     knots[nk++] = PHF_R(1.0);
     for (i = 0; i + 1 < nk; ++i) {
-        phf_real d1, d2;
-        if (linear_arg_change(a, phf_v2_scale(q, PHF_R(-1.0)), knots[i], knots[i + 1], &d1) != 0
-            || linear_arg_change(q, phf_v2_scale(c, PHF_R(-1.0)), knots[i], knots[i + 1], &d2) != 0)
+        phf_vec2 z1, z2;
+        int q1, q2;
+        if (line_rotation(a, phf_v2_scale(q, PHF_R(-1.0)), knots[i], knots[i + 1], &z1, &q1) != 0
+            || line_rotation(q, phf_v2_scale(c, PHF_R(-1.0)), knots[i], knots[i + 1], &z2, &q2) != 0)
             return PHF_E_DEGENERATE;
-        total += phf_fabs(d1 + d2);
+        total += phf_fabs(product_arg_change(z1, q1, z2, q2));
     }
     *turning = PHF_R(2.0) * total;
     return PHF_OK;

@@ -453,6 +453,51 @@ START_TEST(selection_is_least_total_turning)
 }
 END_TEST
 
+/* w(t) = A (t - z1)(t - z2) in Bernstein form, from p0 = 0. */
+static phf_ph5 from_zeros(phf_vec2 A, phf_vec2 z1, phf_vec2 z2)
+{
+    phf_vec2 s = phf_v2(z1.x + z2.x, z1.y + z2.y), pr = phf_v2(z1.x * z2.x - z1.y * z2.y, z1.x * z2.y + z1.y * z2.x);
+    phf_vec2 u1 = phf_v2(1.0 - z1.x, -z1.y), u2 = phf_v2(1.0 - z2.x, -z2.y);
+    phf_vec2 e = phf_v2(u1.x * u2.x - u1.y * u2.y, u1.x * u2.y + u1.y * u2.x);
+    phf_vec2 m = phf_v2(pr.x - 0.5 * s.x, pr.y - 0.5 * s.y);
+    phf_vec2 w0 = phf_v2(A.x * pr.x - A.y * pr.y, A.x * pr.y + A.y * pr.x);
+    phf_vec2 w1 = phf_v2(A.x * m.x - A.y * m.y, A.x * m.y + A.y * m.x);
+    phf_vec2 w2 = phf_v2(A.x * e.x - A.y * e.y, A.x * e.y + A.y * e.x);
+    phf_ph5 seg;
+    ck_assert_ok(phf_ph5_from_preimage(phf_v2(0.0, 0.0), w0, w1, w2, &seg));
+    return seg;
+}
+
+/* The edges of the one-atan2-a-piece turning: a factor of w sweeping
+ * nearly pi (its zero close to [0, 1]), both factors doing so on one
+ * monotone piece (a change near 2 pi, whose principal value is near 0),
+ * in the same and in opposite senses, and zeros just beyond the ends;
+ * against adaptive Simpson of |kappa| ds. */
+START_TEST(total_turning_near_cusps_and_end_zeros)
+{
+    static const double z[][4] = {
+        { 0.5, 1e-3, 3.0, 2.0 },        /* one factor sweeps pi - 4e-3 */
+        { 0.5, -1e-3, 3.0, -2.0 },
+        { 0.3, 1e-3, 0.7, 1e-3 },       /* both, same sense: nearly 2 pi on one piece */
+        { 0.3, 1e-3, 0.7, -1e-3 },      /* opposite senses: an S, two pieces */
+        { 0.45, 2e-3, 0.55, 1e-3 },
+        { 1.0 + 1e-4, 1e-4, -1e-4, 1e-4 },   /* zeros just past both ends */
+        { 1.0, 1e-5, 0.0, -1e-5 },           /* zeros right above the ends */
+        { 1.0 + 1e-5, 0.0, 0.5, 0.4 },       /* a real zero just past the end: no turning from it */
+        { -0.3, 0.0, 1.3, 0.0 } };           /* both real, outside: a straight line */
+    static const double rot[] = { 0.0, 0.7, 2.5, -1.9 };
+    int i, j;
+    for (i = 0; i < (int)(sizeof z / sizeof z[0]); ++i)
+        for (j = 0; j < 4; ++j) {
+            phf_vec2 A = phf_v2(1.3 * cos(rot[j]), 1.3 * sin(rot[j]));
+            phf_ph5 s = from_zeros(A, phf_v2(z[i][0], z[i][1]), phf_v2(z[i][2], z[i][3]));
+            double tl, tq = simpson(tb_abs_turn_density, s.p, 0.0, 1.0, 1e-11);
+            ck_assert_ok(phf_ph5_total_turning(&s, &tl));
+            ck_assert_msg(fabs(tl - tq) <= 1e-7 * (1.0 + tq), "case %d/%d: %.17g vs %.17g", i, j, tl, tq);
+        }
+}
+END_TEST
+
 /* The documented rule, applied the long way to the four built candidates:
  * least total turning; turnings within 1e-9 relative (+ 1e-12 rad) tie and
  * go to the least bending energy (same relative rule), then the first. */
@@ -833,6 +878,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, near_circular_arc);
     tcase_add_test(tc, selection_is_least_total_turning);
     tcase_add_test(tc, selection_matches_the_exhaustive_rule);
+    tcase_add_test(tc, total_turning_near_cusps_and_end_zeros);
     tcase_add_test(tc, symmetric_data_gives_a_loop_free_symmetric_curve);
     tcase_add_test(tc, bending_energy_matches_adaptive_simpson);
     tcase_add_test(tc, certified_max_curvature_bounds_dense_sampling);

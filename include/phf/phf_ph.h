@@ -168,8 +168,9 @@ phf_ph5_eval_at_length(const phf_ph5 *seg, phf_real s, phf_ph5_point *out);
 
 /* Total turning integral |kappa| ds, rad, exact up to rounding: the tangent
  * angle is 2 arg w(t); split [0, 1] at the real roots of N(t) (where kappa
- * changes sign) and add the exact change of arg w on each piece, using the
- * factorisation of w into two linear factors.  A segment whose w vanishes
+ * changes sign) and add the exact change of arg w on each piece: one
+ * atan2 of the product of the two linear factors' rotations, its branch
+ * (the change may exceed pi) fixed by the factors' octants.  A segment whose w vanishes
  * exactly somewhere in [0, 1] (a cusp; e.g. real data with a sign change
  * of w) gives PHF_E_DEGENERATE; a near-zero of w is a tiny loop and
  * correctly adds about 2 pi. */
