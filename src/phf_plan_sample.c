@@ -74,16 +74,16 @@ static const phf_real w23[3][4] = {   /* N sigma' */
     { PHF_R(1.0) / PHF_R(10.0), PHF_R(3.0) / PHF_R(10.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(1.0) },
 };
 
-/* out[0 .. m + n] += s * (a b), W the m x n table above (row-major). */
-static inline void bern_mul_add(const phf_real *a, int m, const phf_real *b, int n, const phf_real *w, phf_real s,
-                         phf_real *out)
-{
-    int i, j;
-    for (i = 0; i <= m; ++i) {
-        phf_real sa = s * a[i];
-        for (j = 0; j <= n; ++j) out[i + j] += w[i * (n + 1) + j] * sa * b[j];
-    }
-}
+/* out[0 .. m + n] += s * (a b), W the m x n table above (row-major).  A
+ * macro, so that every use has constant degrees and the compiler unrolls
+ * it (this runs for every screened piece of every evaluation). */
+#define BERN_MUL_ADD(a, m, b, n, w, s, out) do {                                   \
+        int i_, j_;                                                               \
+        for (i_ = 0; i_ <= (m); ++i_) {                                           \
+            phf_real sa_ = (s) * (a)[i_];                                         \
+            for (j_ = 0; j_ <= (n); ++j_) (out)[i_ + j_] += (w)[i_][j_] * sa_ * (b)[j_]; \
+        }                                                                         \
+    } while (0)
 
 static phf_real max_abs(const phf_real *c, int n)
 {
@@ -142,8 +142,8 @@ static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_rea
     for (i = 1; i < 5; ++i) smin = phf_min(smin, s[i]);
     if (!(smin > PHF_R(0.0))) return 0;
     if (tight) {
-        bern_mul_add(s, 4, s, 4, &w44[0][0], PHF_R(1.0), s2);
-        bern_mul_add(n, 2, one6, 6, &w26[0][0], PHF_R(1.0), n8);
+        BERN_MUL_ADD(s, 4, s, 4, w44, PHF_R(1.0), s2);
+        BERN_MUL_ADD(n, 2, one6, 6, w26, PHF_R(1.0), n8);
         for (i = 0; i <= 8; ++i) {
             if (!(s2[i] > PHF_R(0.0))) return 0;
             k = phf_max(k, PHF_R(2.0) * phf_fabs(n8[i]) / (h * s2[i]));
@@ -153,8 +153,8 @@ static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_rea
     }
     for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (n[i + 1] - n[i]);
     for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * (s[i + 1] - s[i]);
-    bern_mul_add(dn, 1, s, 4, &w14[0][0], PHF_R(1.0), m);
-    bern_mul_add(n, 2, ds, 3, &w23[0][0], PHF_R(-2.0), m);
+    BERN_MUL_ADD(dn, 1, s, 4, w14, PHF_R(1.0), m);
+    BERN_MUL_ADD(n, 2, ds, 3, w23, PHF_R(-2.0), m);
     kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
     return uavs_within(c, k, kp);
 }
@@ -216,17 +216,27 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
 
 /* ---- Radar reach ---------------------------------------------------------------- */
 
-/* Might the control polygon's box come within the radius + reach of rd? */
-static int radar_near(const phf_ph5 *seg, const phf_radar *rd, phf_real reach)
+/* The box of the control polygon (holds the curve). */
+typedef struct box2 { phf_real xmin, xmax, ymin, ymax; } box2;
+
+static box2 control_box(const phf_ph5 *seg)
 {
-    phf_real xmin = seg->p[0].x, xmax = xmin, ymin = seg->p[0].y, ymax = ymin, dx, dy;
+    box2 b;
     int i;
+    b.xmin = b.xmax = seg->p[0].x;
+    b.ymin = b.ymax = seg->p[0].y;
     for (i = 1; i < 6; ++i) {
-        xmin = phf_min(xmin, seg->p[i].x); xmax = phf_max(xmax, seg->p[i].x);
-        ymin = phf_min(ymin, seg->p[i].y); ymax = phf_max(ymax, seg->p[i].y);
+        b.xmin = phf_min(b.xmin, seg->p[i].x); b.xmax = phf_max(b.xmax, seg->p[i].x);
+        b.ymin = phf_min(b.ymin, seg->p[i].y); b.ymax = phf_max(b.ymax, seg->p[i].y);
     }
-    dx = phf_max(phf_max(xmin - rd->center.x, rd->center.x - xmax), PHF_R(0.0));
-    dy = phf_max(phf_max(ymin - rd->center.y, rd->center.y - ymax), PHF_R(0.0));
+    return b;
+}
+
+/* Might the box come within the radius + reach of rd? */
+static int radar_near(const box2 *b, const phf_radar *rd, phf_real reach)
+{
+    phf_real dx = phf_max(phf_max(b->xmin - rd->center.x, rd->center.x - b->xmax), PHF_R(0.0));
+    phf_real dy = phf_max(phf_max(b->ymin - rd->center.y, rd->center.y - b->ymax), PHF_R(0.0));
     return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
 }
 
@@ -388,6 +398,7 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     const phf_formation *f = &x->sc->formation;
     const phf_threat_map *map = &x->sc->map;
     sample_ctx c;
+    box2 box;
     unsigned lim_mask, rad_mask;
     int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, u, q;
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
@@ -402,9 +413,10 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
         c.q_lo[u] = lo * lo;
         c.q_hi[u] = hi * hi;
     }
+    box = control_box(seg);
     c.n_near = 0;
     for (q = 0; q < map->n_radars; ++q)
-        if (radar_near(seg, &map->radar[q], f->safety_radius)) c.near[c.n_near++] = q;
+        if (radar_near(&box, &map->radar[q], f->safety_radius)) c.near[c.n_near++] = q;
     if (c.n_near > 0) set_power_forms(&c);
     lim_mask = limit_pieces(&c, n_pieces);
     rad_mask = radar_pieces(&c, n_pieces);
