@@ -215,13 +215,23 @@ static phf_vec2 slot_position(phf_vec2 slot, const phf_centre_state *c)
 
 /* The UAV's velocity in the centre's frame is V_f (a T + b N); speed and
  * exact turn rate follow without trigonometry.  Returns 0 when Q <= 0. */
+static phf_real q_of(phf_vec2 slot, phf_real kappa, phf_real *a, phf_real *b)
+{
+    *a = PHF_R(1.0) - kappa * slot.y;   /* along T */
+    *b = kappa * slot.x;                /* along N */
+    return *a * *a + *b * *b;
+}
+
+phf_real phf_uav_speed_factor(phf_vec2 slot, phf_real kappa)
+{
+    phf_real a, b;
+    return phf_sqrt(q_of(slot, kappa, &a, &b));
+}
+
 static int rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,
                            phf_real *a, phf_real *b, phf_real *uav_speed, phf_real *turn_rate)
 {
-    phf_real q;
-    *a = PHF_R(1.0) - kappa * slot.y;   /* along T */
-    *b = kappa * slot.x;                /* along N */
-    q = *a * *a + *b * *b;
+    phf_real q = q_of(slot, kappa, a, b);
     if (!(q > PHF_R(0.0)) || !phf_isfinite(q)) return 0;
     *uav_speed = speed * phf_sqrt(q);
     *turn_rate = speed * (kappa + slot.x * dkappa / q) / M_PER_KM;

@@ -19,9 +19,13 @@ typedef struct phf_sample_sums {
     phf_real radar;       /* 1/km^3 */
 } phf_sample_sums;
 
+/* Sets x->limits from x->sc->formation and x->kappa_max (once per plan,
+ * before stage 2). */
+void phf_plan_sample_setup(phf_plan_scratch *x);
+
 /* Adds to *out what the N_p + 1 samples t_j = j / N_p (N_p = x->np_seg) of
  * seg give: each sample's curvature and per-UAV speed and turn-rate excess
- * over the limits tightened by PHF_PLAN_MARGIN, and each UAV's radar cost
+ * over the limits tightened by PHF_PLAN_MARGIN (x->limits), and each UAV's radar cost
  * (trapezoid rule over the samples, ds_uav = (speed / V_f) ds).
  * Samples where a certified screen proves that they add nothing are not
  * evaluated: the sums are those of evaluating all of them. */

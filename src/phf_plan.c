@@ -738,6 +738,7 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
     if (phf_formation_kappa_exact(&sc->formation, &res->kappa_max_exact, NULL) != PHF_OK)
         res->kappa_max_exact = res->kappa_max;
     x->kappa_max = res->kappa_max;
+    phf_plan_sample_setup(x);
 
     if ((st = plan_graph(ws, res)) != PHF_OK) return st;
     if ((st = plan_stage1(ws, res)) != PHF_OK) return st;

@@ -29,20 +29,35 @@
 typedef struct sample_ctx {
     const phf_plan_scratch *x;
     const phf_ph5 *seg;
-    phf_real kappa_lim;                 /* 1/km, tightened */
-    phf_uav_limits lim[PHF_MAX_SLOTS];  /* tightened */
-    phf_real q_lo[PHF_MAX_SLOTS], q_hi[PHF_MAX_SLOTS];   /* Q range of those speeds: (v / V_f)^2 */
+    const phf_sample_limits *L;         /* the tightened limits */
     int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
     /* Power form of the position minus p[0] and of the arc length (set
      * when n_near > 0): x(t) - p0.x = sum_k px[k] t^k, ... */
     phf_real px[6], py[6], ps[6];
 } sample_ctx;
 
-static void tightened(const phf_uav_limits *in, phf_uav_limits *out)
+void phf_plan_sample_setup(phf_plan_scratch *x)
 {
-    out->speed_min = in->speed_min * (PHF_R(1.0) + PHF_PLAN_MARGIN * PHF_R(0.5));
-    out->speed_max = in->speed_max * (PHF_R(1.0) - PHF_PLAN_MARGIN * PHF_R(0.5));
-    out->turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+    const phf_formation *f = &x->sc->formation;
+    phf_sample_limits *L = &x->limits;
+    int u;
+    L->kappa_lim = x->kappa_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+    for (u = 0; u < f->n_slots; ++u) {
+        const phf_uav_limits *in = &f->uav[u];
+        phf_vec2 sl = f->slot[u];
+        phf_real lo, hi;
+        L->lim[u].speed_min = in->speed_min * (PHF_R(1.0) + PHF_PLAN_MARGIN * PHF_R(0.5));
+        L->lim[u].speed_max = in->speed_max * (PHF_R(1.0) - PHF_PLAN_MARGIN * PHF_R(0.5));
+        L->lim[u].turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+        lo = L->lim[u].speed_min / f->speed;
+        hi = L->lim[u].speed_max / f->speed;
+        L->q_lo[u] = lo * lo;
+        L->q_hi[u] = hi * hi;
+        L->r2[u] = sl.x * sl.x + sl.y * sl.y;
+        /* A slot at the centre: Q = 1 for every kappa. */
+        L->q_vertex[u] = L->r2[u] > PHF_R(0.0) ? PHF_R(1.0) - sl.y * sl.y / L->r2[u] : PHF_R(1.0);
+        L->kappa_vertex[u] = L->r2[u] > PHF_R(0.0) ? phf_fabs(sl.y) / L->r2[u] : PHF_R(0.0);
+    }
 }
 
 /* ---- Certified limit screen ---------------------------------------------------- */
@@ -99,19 +114,19 @@ static phf_real max_abs(const phf_real *c, int n)
 static int uavs_within(const sample_ctx *c, phf_real k, phf_real kp)
 {
     const phf_formation *f = &c->x->sc->formation;
+    const phf_sample_limits *L = c->L;
     int u;
-    if (!(k <= c->kappa_lim)) return 0;
+    if (!(k <= L->kappa_lim)) return 0;
     for (u = 0; u < f->n_slots; ++u) {
         phf_vec2 sl = f->slot[u];
-        phf_real r2 = sl.x * sl.x + sl.y * sl.y;
-        phf_real qp = PHF_R(1.0) - PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(+k) */
-        phf_real qm = PHF_R(1.0) + PHF_R(2.0) * k * sl.y + k * k * r2;   /* Q(-k) */
-        phf_real qmax = phf_max(qp, qm), qmin = phf_min(qp, qm), turn;
-        if (r2 > PHF_R(0.0) && phf_fabs(sl.y / r2) <= k)                   /* vertex inside [-k, k] */
-            qmin = PHF_R(1.0) - sl.y * sl.y / r2;
+        phf_real lin = PHF_R(2.0) * k * phf_fabs(sl.y), quad = k * k * L->r2[u];
+        phf_real qmax = PHF_R(1.0) + lin + quad;                          /* Q(-+k), the larger */
+        phf_real qmin = L->kappa_vertex[u] <= k ? L->q_vertex[u]          /* vertex inside [-k, k] */
+                                                : PHF_R(1.0) - lin + quad;
+        phf_real turn;
         if (!(qmin > PHF_R(0.0))) return 0;
-        turn = f->speed * (k + phf_fabs(sl.x) * kp / qmin) / PHF_R(1000.0);
-        if (!(qmin >= c->q_lo[u]) || !(qmax <= c->q_hi[u]) || !(turn <= c->lim[u].turn_rate_max)) return 0;
+        turn = f->speed * (k + phf_fabs(sl.x) * kp / qmin) * PHF_R(1e-3);   /* rad/s: V in m/s, kappa in 1/km */
+        if (!(qmin >= L->q_lo[u]) || !(qmax <= L->q_hi[u]) || !(turn <= L->lim[u].turn_rate_max)) return 0;
     }
     return 1;
 }
@@ -345,51 +360,61 @@ static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
 
 /* Sample t (trapezoid weight wt): the limits when `limits`, the radar
  * cost when `radar`. */
-static void sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
+/* Limits of UAV u at a sample with centre curvature kappa and rate dkappa. */
+static void uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dkappa, phf_sample_sums *out)
+{
+    const phf_formation *f = &c->x->sc->formation;
+    phf_real speed, turn, v;
+    int which;
+    if (!phf_uav_rates_unchecked(f->slot[u], f->speed, kappa, dkappa, &speed, &turn))
+        add_violation(out, PHF_R(1.0));
+    else if ((v = phf_uav_excess(&c->L->lim[u], speed, turn, &which)) > PHF_R(0.0))
+        add_violation(out, v);
+}
+
+/* Radar cost of UAV u at a sample (frame fr, trapezoid weight wt):
+ * 1 / d^4 per radar whose circle holds it, times ds_uav = sqrt(Q) sigma dt. */
+static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wt, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     const phf_threat_map *map = &c->x->sc->map;
+    phf_vec2 sl = f->slot[u], pos;
+    int q;
+    /* c + x T + y N, N = T turned left */
+    pos.x = fr->pos.x + sl.x * fr->tangent.x - sl.y * fr->tangent.y;
+    pos.y = fr->pos.y + sl.x * fr->tangent.y + sl.y * fr->tangent.x;
+    for (q = 0; q < c->n_near; ++q) {
+        const phf_radar *rd = &map->radar[c->near[q]];
+        phf_vec2 d = phf_v2_sub(pos, rd->center);
+        phf_real d2 = phf_v2_dot(d, d);
+        if (d2 < rd->radius * rd->radius) {
+            d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
+            out->radar += wt * fr->sigma * phf_uav_speed_factor(sl, fr->kappa) / (d2 * d2);
+        }
+    }
+}
+
+/* Sample t (trapezoid weight wt): the limits when `limits`, the radar
+ * cost when `radar`. */
+static void sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
+{
+    const phf_formation *f = &c->x->sc->formation;
     phf_ph5_frame fr;
-    int u, q;
+    int u;
     phf_vec2 centre = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (radar) {
         centre = centre_at(c, t);
+        /* Every slot lies within the safety radius of the centre. */
         radar = radar_in_reach(c, centre, f->safety_radius);
         if (!radar && !limits) return;
     }
     phf_ph5_frame_shape(c->seg, t, &fr);
     fr.pos = centre;
-    if (limits && phf_fabs(fr.kappa) > c->kappa_lim)
-        add_violation(out, (phf_fabs(fr.kappa) - c->kappa_lim) / c->x->kappa_max);
-    if (!limits && !radar) return;
+    if (limits && phf_fabs(fr.kappa) > c->L->kappa_lim)
+        add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
     for (u = 0; u < f->n_slots; ++u) {
-        phf_real speed, turn, v;
-        int which;
-        if (!phf_uav_rates_unchecked(f->slot[u], f->speed, fr.kappa, fr.dkappa_ds, &speed, &turn)) {
-            add_violation(out, PHF_R(1.0));
-            continue;
-        }
-        if (limits && (v = phf_uav_excess(&c->lim[u], speed, turn, &which)) > PHF_R(0.0))
-            add_violation(out, v);
-        if (!radar) continue;
-        for (q = 0; q < c->n_near; ++q) {
-            const phf_radar *rd = &map->radar[c->near[q]];
-            phf_vec2 sl = f->slot[u], pos, d;
-            phf_real d2, reach = rd->radius + f->safety_radius;
-            /* Every slot lies within the safety radius of the centre. */
-            d = phf_v2_sub(fr.pos, rd->center);
-            if (phf_v2_dot(d, d) >= reach * reach) continue;
-            /* c + x T + y N, N = T turned left */
-            pos.x = fr.pos.x + sl.x * fr.tangent.x - sl.y * fr.tangent.y;
-            pos.y = fr.pos.y + sl.x * fr.tangent.y + sl.y * fr.tangent.x;
-            d = phf_v2_sub(pos, rd->center);
-            d2 = phf_v2_dot(d, d);
-            if (d2 < rd->radius * rd->radius) {
-                d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
-                /* ds_uav = (speed / V_f) ds, ds = sigma dt */
-                out->radar += wt * fr.sigma * (speed / f->speed) / (d2 * d2);
-            }
-        }
+        if (limits) uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
+        if (radar) uav_radar_at(c, u, &fr, wt, out);
     }
 }
 
@@ -400,19 +425,11 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     sample_ctx c;
     box2 box;
     unsigned lim_mask, rad_mask;
-    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, u, q;
+    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
     c.x = x;
     c.seg = seg;
-    c.kappa_lim = x->kappa_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
-    for (u = 0; u < f->n_slots; ++u) {
-        phf_real lo, hi;
-        tightened(&f->uav[u], &c.lim[u]);
-        lo = c.lim[u].speed_min / f->speed;
-        hi = c.lim[u].speed_max / f->speed;
-        c.q_lo[u] = lo * lo;
-        c.q_hi[u] = hi * hi;
-    }
+    c.L = &x->limits;
     box = control_box(seg);
     c.n_near = 0;
     for (q = 0; q < map->n_radars; ++q)

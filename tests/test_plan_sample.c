@@ -49,7 +49,7 @@ static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample
                 double dx = pos.x - rd->center.x, dy = pos.y - rd->center.y, d2 = dx * dx + dy * dy;
                 if (d2 < rd->radius * rd->radius) {
                     d2 = fmax(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
-                    out->radar += w * fr.sigma * (us.speed / f->speed) / (d2 * d2);
+                    out->radar += w * fr.sigma * (us.speed / f->speed) / (d2 * d2);   /* ds_uav / ds */
                 }
             }
         }
@@ -86,6 +86,7 @@ START_TEST(test_screened_sums_equal_full_sums)
             continue;
         x.kappa_max = test_uniform(&rng, 0.05, 1.0);
         x.np_seg = nps[trial % 4];
+        phf_plan_sample_setup(&x);
         phf_plan_sample_segment(&x, &seg, &fast);
         sample_all(&x, &seg, &full);
         ck_assert_int_eq(fast.violated, full.violated);

@@ -193,6 +193,18 @@ typedef struct phf_leg_screen {
     phf_real worst[PHF_MAX_OBSTACLES];                   /* per evaluation, off the stack */
 } phf_leg_screen;
 
+/* Stage 2's per-UAV limits as its samples and screens use them (internal,
+ * part of the workspace; not an API): set once per plan by
+ * phf_plan_sample_setup (src/phf_plan_sample.c). */
+typedef struct phf_sample_limits {
+    phf_real kappa_lim;                      /* kappa_max (1 - margin), 1/km */
+    phf_uav_limits lim[PHF_MAX_SLOTS];       /* each UAV's, tightened by the margin */
+    phf_real q_lo[PHF_MAX_SLOTS], q_hi[PHF_MAX_SLOTS];  /* (speed / V_f)^2 of those limits */
+    phf_real r2[PHF_MAX_SLOTS];              /* |slot|^2, km^2 */
+    phf_real q_vertex[PHF_MAX_SLOTS];        /* min over kappa of Q: 1 - y^2 / |slot|^2 */
+    phf_real kappa_vertex[PHF_MAX_SLOTS];    /* |y| / |slot|^2 (1/km), where Q has that minimum */
+} phf_sample_limits;
+
 /* Internal state of a planning run (part of the workspace; not an API). */
 typedef struct phf_plan_scratch {
     const struct phf_scenario *sc;
@@ -220,6 +232,7 @@ typedef struct phf_plan_scratch {
     phf_optimizer builtin;                   /* the default optimiser, copied */
     phf_ph5_energy_scratch energy;           /* bending-energy quadrature, off the stack */
     phf_leg_screen screen;                   /* stage 1's rectangles and radars per leg */
+    phf_sample_limits limits;                /* stage 2's tightened limits */
     phf_vec2 start_dir, goal_dir;            /* stage 1: unit start and goal headings */
     phf_real tan_max;                        /* stage 1: tan((pi - 1e-3) / 2), the turn room's cap */
 } phf_plan_scratch;
