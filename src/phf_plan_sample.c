@@ -123,10 +123,11 @@ static int uavs_within(const sample_ctx *c, phf_real k, phf_real kp)
         phf_real qmax = PHF_R(1.0) + lin + quad;                          /* Q(-+k), the larger */
         phf_real qmin = L->kappa_vertex[u] <= k ? L->q_vertex[u]          /* vertex inside [-k, k] */
                                                 : PHF_R(1.0) - lin + quad;
-        phf_real turn;
         if (!(qmin > PHF_R(0.0))) return 0;
-        turn = f->speed * (k + phf_fabs(sl.x) * kp / qmin) * PHF_R(1e-3);   /* rad/s: V in m/s, kappa in 1/km */
-        if (!(qmin >= L->q_lo[u]) || !(qmax <= L->q_hi[u]) || !(turn <= L->lim[u].turn_rate_max)) return 0;
+        /* turn rate V (k + |x| kp / qmin) / 1000 <= limit (V m/s, kappa 1/km), times qmin */
+        if (!(qmin >= L->q_lo[u]) || !(qmax <= L->q_hi[u]) ||
+            !(f->speed * (k * qmin + phf_fabs(sl.x) * kp) <= PHF_R(1000.0) * L->lim[u].turn_rate_max * qmin))
+            return 0;
     }
     return 1;
 }
@@ -159,10 +160,13 @@ static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_rea
     if (tight) {
         BERN_MUL_ADD(s, 4, s, 4, w44, PHF_R(1.0), s2);
         BERN_MUL_ADD(n, 2, one6, 6, w26, PHF_R(1.0), n8);
+        int worst = 0;
         for (i = 0; i <= 8; ++i) {
             if (!(s2[i] > PHF_R(0.0))) return 0;
-            k = phf_max(k, PHF_R(2.0) * phf_fabs(n8[i]) / (h * s2[i]));
+            /* the largest |n8_i| / s2_i, compared without dividing */
+            if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
         }
+        k = PHF_R(2.0) * phf_fabs(n8[worst]) / (h * s2[worst]);
     } else {
         k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
     }
