@@ -783,12 +783,172 @@ phf_status phf_polyline_violation(const phf_threat_map *map, const phf_vec2 *pts
     return phf_polyline_violation_trusted(map, pts, n_pts, r, margin, out);
 }
 
+/* ---- Graded violation of a Bezier curve: only what can add to it --------------
+ * The inscribed polyline's vertices are q_j = r(j / N), j = 0..N.  Over a
+ * run of chords j0..j1 (parameter width h = (j1 - j0) / N) the arc lies
+ * within h^2 / 8 max|x''| in x (and likewise in y) of the chord q_j0 q_j1
+ * (the error of linear interpolation), and max|x''| <= m (m - 1) max_i
+ * |x_{i+2} - 2 x_{i+1} + x_i| for degree m (x'' is a Bezier curve with
+ * those coefficients).  The chords of the run join points of that arc, so
+ * they lie in the same grown box (it is convex).  A rectangle whose
+ * distance to the box is >= r plus the rounding allowance cannot get a
+ * penetration from any chord of the run (and the area none from any
+ * vertex when the box is inside with margin): the run is skipped for it.
+ * Otherwise the run is halved at its middle vertex, down to single chords,
+ * which are measured exactly as phf_polyline_violation does.  So the result
+ * is that of every chord against every rectangle, while only the vertices
+ * and chords near a rectangle are computed; the vertices are the same
+ * points q_j, evaluated in power form about p0 (Horner). */
+typedef struct power_curve {
+    phf_vec2 p0;
+    phf_vec2 c[PHF_GEOM_MAX_BEZIER_POINTS];   /* c[k]: coefficient of t^k of r(t) - p0, k >= 1 */
+    int deg;
+} power_curve;
+
+/* c[k] = C(m, k) Delta^k p_0 (forward differences of the control points,
+ * taken of p_i - p_0 so that they cancel no more than the differences do). */
+static void power_curve_init(const phf_vec2 *p, int n, power_curve *pc)
+{
+    phf_vec2 d[PHF_GEOM_MAX_BEZIER_POINTS];
+    phf_real binom = PHF_R(1.0);
+    int i, k, m = n - 1;
+    for (i = 0; i < n; ++i) d[i] = phf_v2_sub(p[i], p[0]);
+    pc->p0 = p[0];
+    pc->deg = m;
+    pc->c[0] = phf_v2(PHF_R(0.0), PHF_R(0.0));
+    for (k = 1; k <= m; ++k) {
+        for (i = m; i >= k; --i) d[i] = phf_v2_sub(d[i], d[i - 1]);
+        binom = binom * (phf_real)(m - k + 1) / (phf_real)k;     /* exact: small integers */
+        pc->c[k] = phf_v2_scale(d[k], binom);
+    }
+}
+
+static phf_vec2 power_eval(const power_curve *pc, phf_real t)
+{
+    phf_real x = pc->c[pc->deg].x, y = pc->c[pc->deg].y;
+    int k;
+    for (k = pc->deg - 1; k >= 1; --k) { x = x * t + pc->c[k].x; y = y * t + pc->c[k].y; }
+    return phf_v2(pc->p0.x + x * t, pc->p0.y + y * t);
+}
+
+/* Per-coordinate bound of |x''| / 8 and |y''| / 8 over [0, 1]. */
+static phf_vec2 bend_bound(const phf_vec2 *p, int n)
+{
+    phf_real bx = PHF_R(0.0), by = PHF_R(0.0), m2 = (phf_real)((n - 1) * (n - 2)) / PHF_R(8.0);
+    int i;
+    for (i = 0; i + 2 < n; ++i) {
+        bx = phf_max(bx, phf_fabs(p[i + 2].x - PHF_R(2.0) * p[i + 1].x + p[i].x));
+        by = phf_max(by, phf_fabs(p[i + 2].y - PHF_R(2.0) * p[i + 1].y + p[i].y));
+    }
+    return phf_v2(m2 * bx, m2 * by);
+}
+
+#define VIOL_WORDS ((PHF_MAX_OBSTACLES + 31) / 32)
+/* A pending run of chords: its first vertex j0 and that vertex, and the
+ * candidates (bits over the candidate list) and area test it is still open
+ * for.  Depth-first, left half first, so the stack holds at most one
+ * pending right half per halving (log2(PHF_GEOM_MAX_SAMPLES) + 2 runs in
+ * all), and a run ends where the run below it starts (the last one at the
+ * curve's end): its end vertex is not stored. */
+#define VIOL_STACK 20
+PHF_STATIC_ASSERT((1L << (VIOL_STACK - 3)) >= PHF_GEOM_MAX_SAMPLES, viol_stack_holds_the_halvings);
+typedef struct viol_run {
+    int j0, area;
+    phf_vec2 a;
+    unsigned on[VIOL_WORDS];
+} viol_run;
+
+/* The violation of the inscribed polyline of n_chords chords against the
+ * rectangles whose bit is set in cand_mask (bits over the map's rectangles)
+ * and, when area_on, of its vertices against the area with margin; the
+ * other rectangles and the area add 0. */
+static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, int n_chords, phf_real r,
+                       phf_real margin, int area_on, const unsigned *cand_mask, phf_violation *out)
+{
+    viol_run stack[VIOL_STACK];
+    phf_real worst[PHF_MAX_OBSTACLES];   /* per candidate: max(0, r - signed distance) */
+    short cand[PHF_MAX_OBSTACLES];
+    power_curve pc;
+    phf_vec2 bend;
+    phf_real curve_slack = allowance(ctrl, n, NULL, 0), reach = r, area_floor;
+    phf_real inv_n = PHF_R(1.0) / (phf_real)n_chords;
+    int k, top = 1, n_cand = 0;
+    out->rect_worst = PHF_R(0.0);
+    out->rect_total = PHF_R(0.0);
+    out->rect = -1;
+    out->area_worst = PHF_R(0.0);
+    for (k = 0; k < map->n_rects; ++k)
+        if (cand_mask[k / 32] & (1u << (k % 32))) {
+            /* r plus the largest rounding allowance: a box that far from a
+             * rectangle holds only points whose computed distance is >= r. */
+            reach = phf_max(reach, r + rect_allowance(&map->rect[k], curve_slack));
+            worst[n_cand] = PHF_R(0.0);
+            cand[n_cand++] = (short)k;
+        }
+    if (n_cand == 0 && !area_on) return;
+    reach *= reach;
+    area_floor = margin + allowance(ctrl, n, map->area, 4);
+    power_curve_init(ctrl, n, &pc);
+    bend = bend_bound(ctrl, n);
+    memset(stack[0].on, 0, sizeof stack[0].on);
+    for (k = 0; k < n_cand; ++k) stack[0].on[k / 32] |= 1u << (k % 32);
+    stack[0].j0 = 0; stack[0].area = area_on; stack[0].a = ctrl[0];
+    while (top > 0) {
+        viol_run run = stack[--top];
+        int j1 = top > 0 ? stack[top - 1].j0 : n_chords, leaf = j1 - run.j0 == 1, open = 0;
+        phf_vec2 b = top > 0 ? stack[top - 1].a : ctrl[n - 1];
+        phf_real h = (phf_real)(j1 - run.j0) * inv_n, gx, gy;
+        aabb box;
+        box.x0 = phf_min(run.a.x, b.x); box.x1 = phf_max(run.a.x, b.x);
+        box.y0 = phf_min(run.a.y, b.y); box.y1 = phf_max(run.a.y, b.y);
+        if (!leaf) {
+            /* a single chord is measured itself; a longer run holds the arc */
+            phf_real ex = bend.x * h * h, ey = bend.y * h * h;
+            box.x0 -= ex; box.x1 += ex; box.y0 -= ey; box.y1 += ey;
+        }
+        for (k = 0; k < n_cand; ++k) {
+            const phf_rect *rc;
+            if (!(run.on[k / 32] & (1u << (k % 32)))) continue;
+            rc = &map->rect[cand[k]];
+            gx = phf_max(phf_max(rc->xmin - box.x1, box.x0 - rc->xmax), PHF_R(0.0));
+            gy = phf_max(phf_max(rc->ymin - box.y1, box.y0 - rc->ymax), PHF_R(0.0));
+            if (gx * gx + gy * gy >= reach) { run.on[k / 32] &= ~(1u << (k % 32)); continue; }
+            open = 1;
+            if (leaf) {
+                phf_real t, pen = r - segment_rect_sdist(run.a, b, rc, &t);
+                if (pen > worst[k]) worst[k] = pen;
+            }
+        }
+        if (run.area) {
+            phf_real lb = phf_min(phf_min(box.x0 - map->area[0], map->area[2] - box.x1),
+                                  phf_min(box.y0 - map->area[1], map->area[3] - box.y1));
+            if (lb >= area_floor) run.area = 0;
+            else if (leaf)
+                out->area_worst = phf_max(out->area_worst,
+                                          phf_max(margin - area_slack(map, run.a), margin - area_slack(map, b)));
+            else open = 1;
+        }
+        if (leaf || !open) continue;
+        /* right half [jm, j1] in this run's place, then the left half [j0, jm] */
+        stack[top] = run;
+        stack[top].j0 = run.j0 + (j1 - run.j0) / 2;
+        stack[top].a = power_eval(&pc, (phf_real)stack[top].j0 / (phf_real)n_chords);
+        stack[top + 1] = run;
+        top += 2;
+    }
+    /* As viol_end sums (rectangles in index order; the others add 0). */
+    for (k = 0; k < n_cand; ++k) {
+        out->rect_total += worst[k];
+        if (worst[k] > out->rect_worst) { out->rect_worst = worst[k]; out->rect = cand[k]; }
+    }
+}
+
 phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
                                         phf_real margin, int n_chords, phf_violation *out)
 {
-    viol_acc acc;
+    unsigned cand[VIOL_WORDS];
     aabb box;
-    phf_vec2 prev;
+    phf_real lb;
     int i;
     phf_status st;
     if (!out) return PHF_E_NULL;
@@ -796,23 +956,14 @@ phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec
     if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
     box = points_box(ctrl, n_ctrl);
-    viol_begin(map, &box, r, &acc);
-    if (acc.n_cand == 0) {
-        /* No rectangle near: the area alone, and the hull settles it if it can. */
-        for (i = 0; i < n_ctrl; ++i) viol_vertex(map, ctrl[i], margin, &acc);
-        if (!(acc.area_worst > PHF_R(0.0))) { viol_end(map, &acc, out); return PHF_OK; }
-        acc.area_worst = PHF_R(0.0);
-    }
-    prev = ctrl[0];
-    viol_vertex(map, prev, margin, &acc);
-    for (i = 1; i <= n_chords; ++i) {
-        phf_vec2 q = i == n_chords ? ctrl[n_ctrl - 1]
-                                   : bez_eval_d(ctrl, n_ctrl, (phf_real)i / (phf_real)n_chords, NULL);
-        viol_vertex(map, q, margin, &acc);
-        if (acc.n_cand > 0) viol_edge(map, prev, q, r, &acc);
-        prev = q;
-    }
-    viol_end(map, &acc, out);
+    /* viol_begin's candidates */
+    memset(cand, 0, sizeof cand);
+    for (i = 0; i < map->n_rects; ++i)
+        if (box_rect_dist(&box, &map->rect[i]) < r) cand[i / 32] |= 1u << (i % 32);
+    /* The area slack is concave: the control points bound it over the curve. */
+    lb = area_slack(map, ctrl[0]);
+    for (i = 1; i < n_ctrl; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
+    viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, lb - allowance(ctrl, n_ctrl, map->area, 4) < margin, cand, out);
     return PHF_OK;
 }
 
@@ -823,6 +974,54 @@ phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
     if (!out) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     return phf_bezier_violation_trusted(map, ctrl, n_ctrl, r, margin, n_chords, out);
+}
+
+/* The planner's clearance term (phf_internal_geom.h): the screen's
+ * verdicts, rectangle by rectangle, then the graded violation against the
+ * rectangles it could not prove clear.  Each rectangle is decided as
+ * curve_vs_rects decides it (box first, then the end points, then the
+ * branch and bound), and the searches share one work budget in index
+ * order, so that when no rectangle fails the run is the screen's own.
+ * The frame stays small (the branch and bound below it is large). */
+phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
+                                         phf_real margin, int max_depth, int n_chords, int *clear,
+                                         phf_violation *out)
+{
+    unsigned cand[VIOL_WORDS];
+    phf_curve_check cc;
+    phf_real slack;
+    aabb b;
+    int i, pieces = 0, area_on, any = 0;
+    phf_status st;
+    if (!clear || !out) return PHF_E_NULL;
+    *clear = 0;
+    if (!map) return PHF_E_NULL;
+    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
+    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH || n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES)
+        return PHF_E_BAD_ARG;
+    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
+    area_on = cc.verdict != PHF_VERDICT_CLEAR;
+    memset(cand, 0, sizeof cand);
+    slack = allowance(ctrl, n_ctrl, NULL, 0);
+    b = points_box(ctrl, n_ctrl);
+    for (i = 0; i < map->n_rects; ++i) {
+        const phf_rect *rc = &map->rect[i];
+        if (box_dismisses(&b, rc, slack, r)) continue;
+        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r)) {
+            check_init(&cc, PHF_GEOM_FAR);
+            cc.pieces = pieces;
+            branch_and_bound(MEASURE_RECT, ctrl, n_ctrl, rc, i, 1, r, PHF_R(0.0), max_depth,
+                             rect_allowance(rc, slack), &cc);
+            pieces = cc.pieces;
+            if (cc.verdict == PHF_VERDICT_CLEAR) continue;
+        }
+        cand[i / 32] |= 1u << (i % 32);
+        any = 1;
+    }
+    *clear = !area_on && !any;
+    viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, area_on, cand, out);
+    return PHF_OK;
 }
 
 /* ---- Radar cost: straight segments in closed form ------------------------------

@@ -18,6 +18,29 @@
 int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
                             phf_real margin, int max_depth);
 
+/* The planner's clearance term for one curve: the screen, then the graded
+ * violation of what it could not prove.  *clear = 1 exactly when
+ * phf_bezier_surely_clear(map, ctrl, n_ctrl, r, margin, max_depth) would
+ * say 1; then *out is all zero.  Otherwise *out is phf_bezier_violation
+ * (inscribed polyline of n_chords chords, vertices at t_j = j / n_chords)
+ * with one deliberate change: a rectangle the certified test proves at
+ * least r from the curve adds nothing, although a chord (the curve's
+ * inscribed polyline cuts corners) could come closer to it than the curve
+ * does, and the area term is 0 when phf_bezier_in_area proves the curve
+ * inside with margin.  "Proved" means: the control points' box is far
+ * enough (box bound minus rounding allowance >= r), or neither end point is
+ * within r and the branch and bound of phf_bezier_clearance at max_depth
+ * says CLEAR for that rectangle alone, the searches of the rectangles in
+ * index order sharing one PHF_GEOM_MAX_PIECES budget (never reached at the
+ * planner's depth 6: 127 pieces a rectangle).  The rest is measured only
+ * where it can add: runs of chords whose arc box (grown by the curve's
+ * bend) is >= r from a rectangle and inside the area are skipped, so the
+ * vertices and chords computed are those near a threat.  map must have
+ * passed phf_threat_map_validate. */
+PHF_WARN_UNUSED phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
+                                                         int n_ctrl, phf_real r, phf_real margin, int max_depth,
+                                                         int n_chords, int *clear, phf_violation *out);
+
 /* phf_bezier_violation and phf_polyline_violation (same results) for a map
  * that passed phf_threat_map_validate; map must not be NULL. */
 phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,

@@ -30,6 +30,15 @@
  *    tightened by a small MARGIN; the final verdict is certified
  *    (phf_geom clearance by subdivision, phf_verify for curvature and every
  *    UAV's exact speed and turn rate).
+ *  - Stage 2 clearance term: a segment the certified screen (depth
+ *    SCREEN_DEPTH) proves clear adds nothing; otherwise the penetrations of
+ *    its inscribed polyline (the N_p + 1 samples) are summed over the
+ *    rectangles the screen could NOT prove clear only
+ *    (phf_bezier_screened_violation).  A deliberate departure from summing
+ *    over every rectangle: a chord cuts corners and can come within r of a
+ *    rectangle that the curve itself provably keeps r from; such a
+ *    rectangle no longer adds a penalty the certified verdict would never
+ *    confirm.  Likewise the area term is 0 when the curve is proved inside.
  *  - Radar cost (Eq. 23) over the UAVs' own paths: trapezoid rule on the
  *    same N_p + 1 samples, each UAV's arc length ds_i = sqrt(Q) ds.
  */
@@ -343,14 +352,9 @@ static phf_status build_segments(phf_plan_scratch *x)
     return PHF_OK;
 }
 
-/* Certified and cheap: the curve keeps clearance r and stays in the area
- * (a shallow subdivision; undecided counts as "look closer"). */
+/* The certified screen's depth: a shallow subdivision; undecided counts
+ * as "look closer" (the graded violation is measured). */
 #define SCREEN_DEPTH 6
-static int surely_clear(const phf_threat_map *map, const phf_ph5 *seg, phf_real r)
-{
-    /* phf_bezier_clearance and phf_bezier_in_area's verdicts; the map was validated in phf_plan */
-    return phf_bezier_surely_clear(map, seg->p, 6, r, PHF_R(0.0), SCREEN_DEPTH);
-}
 
 /* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
 static phf_real evaluate_path(phf_plan_scratch *x)
@@ -369,21 +373,21 @@ static phf_real evaluate_path(phf_plan_scratch *x)
         const phf_ph5 *seg = &x->seg[k];
         phf_real e = PHF_R(0.0), err;
         phf_violation v;
+        int clear;
         len += seg->length;
         if (phf_ph5_bending_energy_ws(seg, ENERGY_RTOL, &e, &err, &x->energy) != PHF_OK) {
             sums.violated = 1; sums.violation += PHF_R(1.0);
         }
         bend += e;
-        if (surely_clear(map, seg, r + CLEARANCE_MARGIN)) {
-            /* nothing to add */
-        } else if (phf_bezier_violation_trusted(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0),
-                                                x->np_seg, &v) == PHF_OK) {
-            if (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0)) {
-                sums.violated = 1;
-                sums.violation += (v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3));
-            }
-        } else {
+        /* The map was validated in phf_plan.  A certified clear segment adds
+         * nothing; otherwise the graded violation of the threats the screen
+         * could not prove clear. */
+        if (phf_bezier_screened_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0), SCREEN_DEPTH,
+                                          x->np_seg, &clear, &v) != PHF_OK) {
             sums.violated = 1; sums.violation += PHF_R(1.0);
+        } else if (!clear && (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0))) {
+            sums.violated = 1;
+            sums.violation += (v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3));
         }
         phf_plan_sample_segment(x, seg, &sums);
     }

@@ -691,6 +691,141 @@ START_TEST(bezier_violation_is_the_inscribed_polyline_and_agrees_with_the_certif
 }
 END_TEST
 
+/* The planner's clearance term (phf_bezier_screened_violation): clear
+ * exactly when the screen says so, and otherwise the inscribed polyline's
+ * violation by an independent dense evaluation of the documented rule:
+ * every chord against every rectangle except those the certified test
+ * proves at least r from the curve (each tested alone here), and the area
+ * unless the certified area test passes.  Few chords (1, 3) make the rule
+ * matter: a chord cuts the corner that the curve goes round. */
+static double dense_chord_pen(const phf_vec2 *q, int n_chords, double r, const phf_rect *rc, double *closest)
+{
+    double worst = 0.0;
+    int k;
+    *closest = 1e300;
+    for (k = 0; k < n_chords; ++k) {
+        double d = seg_min(sd_edges, q[k], q[k + 1], rc);
+        *closest = fmin(*closest, d);
+        worst = fmax(worst, r - d);
+    }
+    return worst;
+}
+
+START_TEST(screened_violation_is_the_polyline_against_what_the_screen_could_not_prove)
+{
+    static const int depths[3] = { 0, 2, 6 }, chords[5] = { 1, 3, 17, 40, 50 };
+    phf_rng g;
+    phf_threat_map m, one;
+    int i, j, k, n_clear = 0, n_pos = 0, n_excluded_pen = 0, n_zero_open = 0;
+    phf_rng_seed(&g, 47u, 2u);
+    for (i = 0; i < 1500; ++i) {
+        phf_vec2 p[8], q[51];
+        phf_violation v, full;
+        phf_curve_check c;
+        int n = 2 + (int)phf_rng_below(&g, 7), depth = depths[i % 3], nc = chords[(i / 3) % 5], clear;
+        double r = i % 11 == 0 ? 0.0 : test_uniform(&g, 0.0, 1.0), margin = test_uniform(&g, -0.5, 1.0);
+        double worst = 0.0, total = 0.0, area = 0.0, closest = 1e300, x, y;
+        random_curve(&g, p, n);
+        map_around_curve(&g, p, n, r, &m);
+        ck_assert_ok(phf_bezier_screened_violation(&m, p, n, r, margin, depth, nc, &clear, &v));
+        ck_assert_int_eq(clear, phf_bezier_surely_clear(&m, p, n, r, margin, depth));
+        for (k = 0; k <= nc; ++k) { bez(p, n, (double)k / nc, &x, &y, NULL, NULL); q[k] = phf_v2(x, y); }
+        one = m;
+        one.n_rects = 1;
+        for (j = 0; j < m.n_rects; ++j) {
+            double cj, wj;
+            one.rect[0] = m.rect[j];
+            ck_assert_ok(phf_bezier_clearance(&one, p, n, r, depth, &c));
+            wj = dense_chord_pen(q, nc, r, &m.rect[j], &cj);
+            if (c.verdict == PHF_VERDICT_CLEAR) {       /* proved clear: excluded */
+                if (wj > 1e-9) ++n_excluded_pen;
+                continue;
+            }
+            closest = fmin(closest, cj);
+            worst = fmax(worst, wj);
+            total += wj;
+        }
+        ck_assert_ok(phf_bezier_in_area(&m, p, n, margin, depth, &c));
+        if (c.verdict != PHF_VERDICT_CLEAR)
+            for (k = 0; k <= nc; ++k)
+                area = fmax(area, margin - fmin(fmin(q[k].x + 10, 10 - q[k].x), fmin(q[k].y + 10, 10 - q[k].y)));
+        ck_assert_close(v.rect_worst, worst, 1e-9);
+        ck_assert_close(v.rect_total, total, 1e-9);
+        ck_assert_close(v.area_worst, area, 1e-9);
+        /* > 0 exactly when a chord comes within r of a rectangle not proved clear */
+        if (closest < r - 1e-9) ck_assert(v.rect_worst > 0.0);
+        if (closest > r + 1e-9) ck_assert(!(v.rect_worst > 0.0));
+        if (clear) {
+            ck_assert(!(v.rect_worst > 0.0) && !(v.rect_total > 0.0) && !(v.area_worst > 0.0));
+            ck_assert_int_eq(v.rect, -1);
+            ++n_clear;
+        } else if (v.rect_worst > 0.0) {
+            ck_assert(v.rect >= 0 && v.rect < m.n_rects);
+            ++n_pos;
+        } else {
+            ++n_zero_open;
+        }
+        /* Never more than the full measure, which counts every rectangle
+         * (for r > 0: at r = 0 phf_polyline_violation's candidate test,
+         * box distance < r, admits no rectangle). */
+        ck_assert_ok(phf_bezier_violation(&m, p, n, r, margin, nc, &full));
+        if (r > 0.0) ck_assert_msg(v.rect_total <= full.rect_total + 1e-12, "case %d: %.17g > %.17g (n %d nc %d r %g)", i, v.rect_total, full.rect_total, n, nc, r);
+    }
+    ck_assert_int_gt(n_clear, 200);
+    ck_assert_int_gt(n_pos, 200);
+    ck_assert_int_gt(n_excluded_pen, 10);
+    ck_assert_int_gt(n_zero_open, 10);
+    /* Bad arguments. */
+    {
+        phf_vec2 p[2] = { { 0.0, 0.0 }, { 1.0, 1.0 } };
+        phf_violation v;
+        int clear = 7;
+        empty_map(&m);
+        ck_assert_status(phf_bezier_screened_violation(NULL, p, 2, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_NULL);
+        ck_assert_int_eq(clear, 0);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, NULL, &v), PHF_E_NULL);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 1, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, -0.1, 0.0, 6, 4, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 0, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, PHF_GEOM_MAX_DEPTH + 1, 4, &clear, &v),
+                         PHF_E_BAD_ARG);
+        ck_assert_ok(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, &clear, &v));
+        ck_assert_int_eq(clear, 1);
+        p[1].x = NAN;
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_NONFINITE);
+    }
+}
+END_TEST
+
+/* phf_bezier_violation measures only the runs of chords near a threat:
+ * the same values as the whole inscribed polyline, at every degree and
+ * chord count, and > 0 exactly when the polyline's is. */
+START_TEST(bezier_violation_skips_only_chords_that_cannot_add)
+{
+    phf_rng g;
+    phf_threat_map m;
+    int i, k, n_pos = 0;
+    phf_rng_seed(&g, 53u, 1u);
+    for (i = 0; i < 1500; ++i) {
+        phf_vec2 p[8], q[61];
+        phf_violation v, w;
+        int n = 2 + (int)phf_rng_below(&g, 7), nc = 1 + (int)phf_rng_below(&g, 60);
+        double r = i % 9 == 0 ? 0.0 : test_uniform(&g, 0.0, 1.0), margin = test_uniform(&g, -0.5, 1.0), x, y;
+        random_curve(&g, p, n);
+        map_around_curve(&g, p, n, r, &m);
+        for (k = 0; k <= nc; ++k) { bez(p, n, (double)k / nc, &x, &y, NULL, NULL); q[k] = phf_v2(x, y); }
+        ck_assert_ok(phf_bezier_violation(&m, p, n, r, margin, nc, &v));
+        ck_assert_ok(phf_polyline_violation(&m, q, nc + 1, r, margin, &w));
+        ck_assert_close(v.rect_worst, w.rect_worst, 1e-9);
+        ck_assert_close(v.rect_total, w.rect_total, 1e-9);
+        ck_assert_close(v.area_worst, w.area_worst, 1e-9);
+        if (w.rect_worst > 1e-9) { ck_assert(v.rect_worst > 0.0); ck_assert_int_eq(v.rect, w.rect); ++n_pos; }
+        if (!(w.rect_worst > 0.0)) ck_assert(!(v.rect_worst > 1e-12));
+    }
+    ck_assert_int_gt(n_pos, 300);
+}
+END_TEST
+
 /* ---- Radar cost --------------------------------------------------------------- */
 /* Adaptive Simpson (test-only, recursive) of a function of one variable. */
 typedef struct qctx { const phf_vec2 *p; int n; phf_vec2 a, b; double cx, cy, dmin; } qctx;
@@ -1084,6 +1219,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, trusted_violations_match_the_public_ones);
     tcase_add_test(tc, violation_is_the_exact_penetration_depth);
     tcase_add_test(tc, bezier_violation_is_the_inscribed_polyline_and_agrees_with_the_certificate);
+    tcase_add_test(tc, screened_violation_is_the_polyline_against_what_the_screen_could_not_prove);
+    tcase_add_test(tc, bezier_violation_skips_only_chords_that_cannot_add);
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);
     tcase_add_test(tc, radar_segment_special_cases);
     tcase_add_test(tc, radar_bezier_quadrature_matches_closed_form_on_straight_curves);

@@ -195,7 +195,11 @@ PHF_API PHF_WARN_UNUSED phf_status phf_polyline_violation(const phf_threat_map *
  * points equally spaced in the parameter.  A graded measure, not a proof:
  * it can be 0 for a curve that bulges into a rectangle between two points
  * (the certified test is phf_bezier_clearance).  Rectangles farther than r
- * from the control points' bounding box are skipped at once. */
+ * from the control points' bounding box are skipped at once, and so is
+ * every run of chords whose arc (bounded by the curve's second differences)
+ * cannot come within r of a rectangle or leave the area: the vertices are
+ * evaluated (Horner on the power form) and the chords measured only near a
+ * threat, with the values of the whole polyline. */
 PHF_API PHF_WARN_UNUSED phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
                                                         int n_ctrl, phf_real r, phf_real margin,
                                                         int n_chords, phf_violation *out);
