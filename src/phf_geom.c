@@ -400,8 +400,13 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
  * that below the line); so min_i n.(p_i - q) bounds it over the hull.
  * The cheap box bound comes first: when it already reaches `enough` (the
  * caller's threshold) it is returned alone, since the separation could
- * only raise it and the caller needs no more. */
-static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough)
+ * only raise it and the caller needs no more.  The separation is at most
+ * the centroid's distance len (its mean over the control points is n.(c -
+ * q) = len), so when len < `useless` it is not computed either: a caller
+ * whose decisions ignore any bound below `useless` passes it (others pass
+ * -PHF_GEOM_FAR). */
+static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
+                              phf_real useless)
 {
     phf_real lb, cx = PHF_R(0.0), cy = PHF_R(0.0), vx, vy, len;
     aabb b;
@@ -419,7 +424,7 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
     vx = cx - phf_clamp(cx, box->xmin, box->xmax);
     vy = cy - phf_clamp(cy, box->ymin, box->ymax);
     len = phf_sqrt(vx * vx + vy * vy);
-    if (len > PHF_R(0.0)) {
+    if (len > PHF_R(0.0) && !(len < useless)) {
         phf_real qx = cx - vx, qy = cy - vy, s;
         vx /= len; vy /= len;
         s = (p[0].x - qx) * vx + (p[0].y - qy) * vy;
@@ -502,15 +507,15 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         if (out->upper < stop_below) {
             /* Violated: the bounds of what is left, then stop. */
             out->verdict = PHF_VERDICT_VIOLATED;
-            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR) - slack);
+            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR) - slack);
             for (i = 0; i < top; ++i) {
                 piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
-                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR) - slack);
+                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR) - slack);
             }
             return;
         }
         /* certified: minus the rounding allowance */
-        lb = measure_lower(kind, p, n, box, thresh + slack) - slack;
+        lb = measure_lower(kind, p, n, box, thresh + slack, -PHF_GEOM_FAR) - slack;
         /* Dismissed when settled; when only the rounding allowance keeps it
          * open (further bisection cannot help: a graze) it is settled too
          * in the search for the minimum, undecided in a yes/no test, as it
@@ -533,6 +538,53 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         stack[top].depth = stack[top + 1].depth = cur.depth + 1;
         top += 2;
     }
+}
+
+/* branch_and_bound(MEASURE_RECT, ..., decide = 1, r, tol = 0, ...) against
+ * one rectangle whose curve end points are known to be >= r from it, and
+ * whose other searches left out->upper >= r, reduced to its verdict: 1
+ * exactly when that search would say CLEAR.  It examines the same pieces
+ * in the same order and takes the same decisions on them (threshold r, the
+ * same bound with the same `enough`, the same depth and work limits on
+ * *pieces), but stops at the first piece that cannot be settled or point
+ * closer than r (the verdict can then no longer be CLEAR), measures each
+ * subdivision point once (the two halves share it: the full search
+ * measures it as the left half's end and the right half's start), and
+ * skips the separation bound where it cannot reach the thresholds (see
+ * measure_lower: a bound below r - 3 slack neither settles a piece nor
+ * makes it stuck). */
+static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_rect *rc, phf_real r, int max_depth,
+                             phf_real slack, int *pieces)
+{
+    bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
+    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
+    phf_real enough = r + slack, useless = r - PHF_R(3.0) * slack;
+    int top = 1, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
+    stack[0].t0 = PHF_R(0.0);
+    stack[0].t1 = PHF_R(1.0);
+    stack[0].depth = 0;
+    while (top > 0) {
+        bb_piece cur = stack[--top];
+        phf_real lb, mid;
+        *pieces += 1;
+        if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
+        known = 0;
+        if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
+        if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
+        lb = measure_lower(MEASURE_RECT, p, n, rc, enough, useless) - slack;
+        if (lb >= r) continue;                                          /* settled */
+        if (lb + PHF_R(2.0) * slack >= r || cur.depth >= max_depth || *pieces >= PHF_GEOM_MAX_PIECES)
+            return 0;                                                   /* stuck, or a limit: undecided */
+        mid = PHF_R(0.5) * (cur.t0 + cur.t1);
+        bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
+        known = 1;
+        if (point_rect_sdist(p[n - 1], rc) < r) return 0;              /* the shared point: violated */
+        stack[top].t0 = mid; stack[top].t1 = cur.t1;
+        stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
+        stack[top].depth = stack[top + 1].depth = cur.depth + 1;
+        top += 2;
+    }
+    return 1;
 }
 
 static phf_status check_curve_args(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real x,
@@ -620,8 +672,15 @@ static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int 
             out->lower = phf_min(out->lower, d);
             continue;
         }
+        if (!witnesses) {
+            /* the verdict alone: the first rectangle not proven ends the test */
+            if (!rect_search_clear(ctrl, n, rc, r, max_depth, s, &out->pieces)) {
+                out->verdict = PHF_VERDICT_UNDECIDED;
+                return;
+            }
+            continue;
+        }
         branch_and_bound(MEASURE_RECT, ctrl, n, rc, i, decide, r, tol, max_depth, s, out);
-        if (!witnesses && out->verdict != PHF_VERDICT_CLEAR) return;
     }
 }
 
@@ -1008,18 +1067,18 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     for (i = 0; i < map->n_rects; ++i) {
         const phf_rect *rc = &map->rect[i];
         if (box_dismisses(&b, rc, slack, r)) continue;
-        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r)) {
-            check_init(&cc, PHF_GEOM_FAR);
-            cc.pieces = pieces;
-            branch_and_bound(MEASURE_RECT, ctrl, n_ctrl, rc, i, 1, r, PHF_R(0.0), max_depth,
-                             rect_allowance(rc, slack), &cc);
-            pieces = cc.pieces;
-            if (cc.verdict == PHF_VERDICT_CLEAR) continue;
-        }
+        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r) &&
+            rect_search_clear(ctrl, n_ctrl, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
+            continue;
         cand[i / 32] |= 1u << (i % 32);
         any = 1;
     }
     *clear = !area_on && !any;
+    if (*clear) {
+        out->rect_worst = out->rect_total = out->area_worst = PHF_R(0.0);
+        out->rect = -1;
+        return PHF_OK;
+    }
     viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, area_on, cand, out);
     return PHF_OK;
 }

@@ -14,7 +14,9 @@
  * arguments.  map must have passed phf_threat_map_validate.  Cheaper than
  * the two calls: no witness is measured against the rectangles the control
  * points' box dismisses, and it stops at the first sign that the curve is
- * not proven clear. */
+ * not proven clear; its searches measure each subdivision point once and
+ * skip the separation bound where it cannot decide (the same pieces and
+ * the same decisions as phf_bezier_clearance's). */
 int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
                             phf_real margin, int max_depth);
 
