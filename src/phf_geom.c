@@ -767,7 +767,7 @@ static void viol_begin(const phf_threat_map *map, const aabb *box, phf_real r, v
     acc->area_worst = PHF_R(0.0);
     for (i = 0; i < map->n_rects; ++i) {
         acc->worst[i] = PHF_R(0.0);
-        if (box_rect_dist(box, &map->rect[i]) < r) acc->cand[acc->n_cand++] = i;
+        if (box_rect_dist(box, &map->rect[i]) <= r) acc->cand[acc->n_cand++] = i;
     }
 }
 
@@ -786,7 +786,7 @@ static void viol_edge(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_rea
     for (k = 0; k < acc->n_cand; ++k) {
         int j = acc->cand[k];
         phf_real t, pen;
-        if (!(box_rect_dist(&e, &map->rect[j]) < r)) continue;
+        if (!(box_rect_dist(&e, &map->rect[j]) <= r)) continue;   /* <=: at r = 0 a box that touches counts */
         pen = r - segment_rect_sdist(a, b, &map->rect[j], &t);
         if (pen > acc->worst[j]) acc->worst[j] = pen;
     }
@@ -1018,7 +1018,7 @@ phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec
     /* viol_begin's candidates */
     memset(cand, 0, sizeof cand);
     for (i = 0; i < map->n_rects; ++i)
-        if (box_rect_dist(&box, &map->rect[i]) < r) cand[i / 32] |= 1u << (i % 32);
+        if (box_rect_dist(&box, &map->rect[i]) <= r) cand[i / 32] |= 1u << (i % 32);
     /* The area slack is concave: the control points bound it over the curve. */
     lb = area_slack(map, ctrl[0]);
     for (i = 1; i < n_ctrl; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));

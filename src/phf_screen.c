@@ -199,12 +199,12 @@ void phf_leg_screen_build(phf_leg_screen *s, const phf_threat_map *map, const ph
         tol = allowance(&b, NULL);
         b.x0 -= tol; b.y0 -= tol; b.x1 += tol; b.y1 += tol;
         s->n_rect[k] = 0;
-        /* The violation's own per-edge test is box_rect_dist(edge) < r, and
+        /* The violation's own per-edge test is box_rect_dist(edge) <= r, and
          * the edge's box lies inside b: a rectangle failing it for b fails
          * it for every edge (the same operations, monotone in the box).
          * Testing more rectangles than needed changes nothing. */
         for (i = 0; i < map->n_rects; ++i)
-            if (box_rect_dist(&b, &map->rect[i]) < r) {
+            if (box_rect_dist(&b, &map->rect[i]) <= r) {
                 s->rect[k][s->n_rect[k]++] = (short)i;
                 used[i] = 1u;
             }
@@ -231,7 +231,7 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
             phf_real pen;
             /* phf_polyline_violation's own test first, then one that
              * dismisses only pairs whose penetration is surely <= 0. */
-            if (!(box_rect_dist(&e, &map->rect[j]) < r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
+            if (!(box_rect_dist(&e, &map->rect[j]) <= r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
                 continue;
             pen = r - seg_sdist(p[i - 1], p[i], &map->rect[j]);
             if (pen > s->worst[j]) s->worst[j] = pen;

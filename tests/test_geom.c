@@ -635,6 +635,16 @@ START_TEST(violation_is_the_exact_penetration_depth)
     pts[0] = phf_v2(-3, 1); pts[1] = phf_v2(9, 1);
     ck_assert_ok(phf_polyline_violation(&m, pts, 2, 0.5, 0.0, &v));
     ck_assert_close(v.rect_worst, 1.5, 1e-12);
+    /* r = 0 still sees a path through a rectangle (a touching box counts):
+     * half the height, for the polyline and for the same line as a Bezier. */
+    ck_assert_ok(phf_polyline_violation(&m, pts, 2, 0.0, 0.0, &v));
+    ck_assert_close(v.rect_worst, 1.0, 1e-12);
+    {
+        phf_vec2 cubic[4];
+        for (j = 0; j < 4; ++j) cubic[j] = phf_v2(-3 + 4 * j, 1);
+        ck_assert_ok(phf_bezier_violation(&m, cubic, 4, 0.0, 0.0, 12, &v));
+        ck_assert_close(v.rect_worst, 1.0, 1e-12);
+    }
     /* Area: a vertex 0.3 outside with margin 0.2 -> 0.5. */
     pts[0] = phf_v2(-10.3, 0); pts[1] = phf_v2(-5, -5);
     ck_assert_ok(phf_polyline_violation(&m, pts, 2, 0.5, 0.2, &v));
