@@ -279,34 +279,90 @@ static int preimage_safe(phf_vec2 p0, const phf_vec2 w[3])
     return 1;
 }
 
-/* The total turning of each candidate comes from its preimage alone (the
- * same numbers phf_ph5_total_turning reads from the built segment, so the
- * same bits and the same choice); only the winner is built.  A candidate
- * whose build could fail (preimage_safe) is built first, so that the
- * statuses stay those of building all four. */
+/* How far the computed total turning of the preimage w can fall below the
+ * floor 2 dist(arg(conj(w0) w2), 2 pi Z), rad.  The exact value is the sum
+ * over monotone pieces of the line factors' rotations (turning_of_w); the
+ * pieces telescope to arg of L1(1) L2(1) = (a - q)(q - c) = q w2 minus that
+ * of L1(0) L2(0) = q w0, exact at t = 0 but at t = 1 off by the rounding of
+ * the root q and of the two subtractions: relative errors of a few units
+ * of 1e-16 times (|a| + |q| + |c|) / |w2|, with |a|, |b|, |q| bounded by a
+ * few |w_i|.  1e-11 (1 + sum |w_i|^2 / min(|w0|^2, |w2|^2)) is that with a
+ * factor of more than 100 to spare, and still far below any gap that
+ * matters (the floors differ by ~2 pi).  +inf (no floor) on overflow. */
+static phf_real turning_floor_margin(const phf_vec2 w[3])
+{
+    phf_real n0 = phf_v2_dot(w[0], w[0]), n2 = phf_v2_dot(w[2], w[2]);
+    phf_real sum = n0 + phf_v2_dot(w[1], w[1]) + n2, lo = phf_min(n0, n2);
+    phf_real m = PHF_R(2e-11) * (PHF_R(1.0) + sum / lo);
+    return m < (phf_real)HUGE_VAL ? m : (phf_real)HUGE_VAL;
+}
+
+/* The least total turning, then the least bending energy, then the first
+ * (phf_ph5_hermite), with as few exact turnings as that rule allows.
+ *
+ * A floor first: r' = w^2 turns by 2 (arg change of w), which is 2 arg(conj(w0)
+ * w2) up to a multiple of 4 pi, so the total turning is at least twice the
+ * distance of arg(conj(w0) w2) to the nearest multiple of 2 pi: one atan2
+ * for the pair w2 = +sqrt(d1), and pi minus that for the pair w2 = -sqrt(d1)
+ * (one pair turns by about the heading change, the other by about 2 pi
+ * minus it).  Exact turnings are then computed in order of the floor,
+ * skipping every candidate whose floor exceeds the least exact value m
+ * by more than 1e-8 m + 1e-10 (its margin subtracted).  Why that keeps the
+ * rule: such a candidate turns more than every candidate within 5e-9 m +
+ * 5e-11 of m (the set L), and by more than the tie tolerance.  In the
+ * sequential rule, the best after the step of the least candidate stays
+ * in L (each step moves it by at most one tolerance, three steps); a
+ * candidate outside L meeting a best in L is neither tied nor smaller, so
+ * it is passed over; one that is the best when the first of L arrives is
+ * replaced by it, untied, with no energy kept.  So the winner is that of
+ * the rule run on L alone, and likewise on the computed candidates (a
+ * superset of L) in their fixed order.  A candidate whose build could
+ * fail (preimage_safe) is built first, so that the statuses stay those
+ * of building all four.  Same bits as the exhaustive rule. */
 static phf_status hermite_pick(phf_vec2 p0, phf_real theta0, phf_real m0,
                                phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
                                phf_ph5_energy_scratch *scratch)
 {
     hermite_base h;
     phf_ph5 tmp;
-    phf_real turn[4], ebest = PHF_R(-1.0);
+    phf_vec2 w[4][3];
+    phf_real turn[4], lb[4], ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL, dist;
+    int known[4] = { 0, 0, 0, 0 }, order[4] = { 0, 1, 2, 3 };
     phf_status st;
-    int k, best = 0;
+    int i, j, k, best = -1;
     if (!out) return PHF_E_NULL;
     st = hermite_setup(p0, theta0, m0, p1, theta1, m1, &h);
     for (k = 0; k < 4 && st == PHF_OK; ++k) {
-        phf_vec2 w[3];
-        phf_real kn[3];
-        hermite_w(&h, k, w);
-        if (!preimage_safe(h.p0, w)) st = hermite_one(&h, k, &tmp);
-        if (st != PHF_OK) break;
-        knum_of(w[0], w[1], w[2], kn);
-        if (turning_of_w(w, kn, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
+        hermite_w(&h, k, w[k]);
+        if (!preimage_safe(h.p0, w[k])) st = hermite_one(&h, k, &tmp);
     }
     if (st != PHF_OK) return st;
-    for (k = 1; k < 4; ++k) {
-        if (close_rel(turn[k], turn[best], PHF_R(1e-12))) {
+    dist = phf_fabs(phf_atan2(phf_v2_cross(h.w0, h.sq1), phf_v2_dot(h.w0, h.sq1)));
+    for (k = 0; k < 4; ++k) {
+        phf_real margin = turning_floor_margin(w[k]);
+        lb[k] = margin < (phf_real)HUGE_VAL
+            ? PHF_R(2.0) * (k < 2 ? dist : PHF_PI - dist) - margin : -(phf_real)HUGE_VAL;
+    }
+    for (i = 1; i < 4; ++i) {                 /* stable insertion sort by floor */
+        int v = order[i];
+        for (j = i - 1; j >= 0 && lb[order[j]] > lb[v]; --j) order[j + 1] = order[j];
+        order[j + 1] = v;
+    }
+    for (i = 0; i < 4; ++i) {
+        phf_real kn[3];
+        k = order[i];
+        /* least only falls, so a candidate skipped here stays beyond it */
+        if (lb[k] > least * (PHF_R(1.0) + PHF_R(1e-8)) + PHF_R(1e-10)) continue;
+        knum_of(w[k][0], w[k][1], w[k][2], kn);
+        if (turning_of_w(w[k], kn, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
+        known[k] = 1;
+        if (turn[k] < least) least = turn[k];
+    }
+    for (k = 0; k < 4; ++k) {                 /* the rule, on the computed ones */
+        if (!known[k]) continue;
+        if (best < 0) {
+            best = k;
+        } else if (close_rel(turn[k], turn[best], PHF_R(1e-12))) {
             phf_real ek = energy_or_huge(&h, k, &tmp, scratch);
             if (ebest < PHF_R(0.0)) ebest = energy_or_huge(&h, best, &tmp, scratch);
             if (ek < ebest && !close_rel(ek, ebest, PHF_R(0.0))) { best = k; ebest = ek; }

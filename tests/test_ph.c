@@ -573,6 +573,65 @@ START_TEST(selection_matches_the_exhaustive_rule)
 }
 END_TEST
 
+/* Turning of candidate i minus that of candidate k, for the data below. */
+static double turning_gap(phf_vec2 p0, double th0, double m0, phf_vec2 p1, double th1, double m1, int i, int k)
+{
+    phf_ph5 c[4];
+    double ti, tk;
+    ck_assert_ok(phf_ph5_hermite_candidates(p0, th0, m0, p1, th1, m1, c));
+    ck_assert_ok(phf_ph5_total_turning(&c[i], &ti));
+    ck_assert_ok(phf_ph5_total_turning(&c[k], &tk));
+    return ti - tk;
+}
+
+/* The selection skips the candidates whose turning floor (twice the
+ * distance of arg(conj(w0) w2) to 2 pi Z, one value per sign of w2)
+ * exceeds the least exact turning by more than the tie tolerance.  These
+ * data (found by search) have candidate 2 loop-free, turning by exactly
+ * its floor, and candidate 0, of the other sign pair, turning by more
+ * than its own floor; th1 is set by bisection where the two turnings
+ * cross, then moved by tiny offsets, so that candidate 2 ties or nearly
+ * ties with the least just inside and outside the skipping threshold
+ * (the energies decide the ties).  Other speeds m0, scales and
+ * translations give more cases.  The choice must be that of the exhaustive rule, bit for bit. */
+START_TEST(selection_near_ties_at_the_turning_floor)
+{
+    static const double offs[] = { 0.0, 2e-16, -2e-16, 1e-13, -1e-13, 1e-11, -1e-11, 3e-10, -3e-10,
+                                   1e-9, -1e-9, 1.5e-9, -1.5e-9, 3e-9, -3e-9, 2e-8, -2e-8, 1e-6, -1e-6 };
+    int rot, sc, j, it, tied = 0, near = 0;
+    for (rot = 0; rot < 12; ++rot)
+        for (sc = 0; sc < 3; ++sc) {
+            double f = sc == 0 ? 1.0 : sc == 1 ? 0.37 : 41.0;
+            phf_vec2 p0 = phf_v2((1.0 + rot) * f, -2.0 * f), p1 = phf_v2(p0.x + 10.0 * f, p0.y);
+            double th0 = 2.819316, m0 = 2.1440 * f * (1.0 + 0.004 * rot), m1 = 3.9847 * f, lo = 2.90, hi = 2.96;
+            ck_assert(turning_gap(p0, th0, m0, p1, lo, m1, 2, 0) > 0.0);
+            ck_assert(turning_gap(p0, th0, m0, p1, hi, m1, 2, 0) < 0.0);
+            for (it = 0; it < 80; ++it) {
+                double mid = 0.5 * (lo + hi);
+                if (turning_gap(p0, th0, m0, p1, mid, m1, 2, 0) > 0.0) lo = mid; else hi = mid;
+            }
+            for (j = 0; j < (int)(sizeof offs / sizeof offs[0]); ++j) {
+                double th1 = lo + offs[j], g = turning_gap(p0, th0, m0, p1, th1, m1, 2, 0), lb, t2;
+                phf_ph5 c[4], s;
+                int k;
+                ck_assert_ok(phf_ph5_hermite_candidates(p0, th0, m0, p1, th1, m1, c));
+                ck_assert_ok(phf_ph5_hermite(p0, th0, m0, p1, th1, m1, &s));
+                k = exhaustive_pick(c, &tied);
+                ck_assert_msg(memcmp(&s, &c[k], sizeof s) == 0, "rot %d scale %d offset %d: not candidate %d",
+                              rot, sc, j, k);
+                /* candidate 2 turns by its floor 2 (pi - |arg(conj(w0) w2)|) */
+                lb = 2.0 * (PHF_PI - fabs(atan2(c[0].w[0].x * c[0].w[2].y - c[0].w[0].y * c[0].w[2].x,
+                                                 c[0].w[0].x * c[0].w[2].x + c[0].w[0].y * c[0].w[2].y)));
+                ck_assert_ok(phf_ph5_total_turning(&c[2], &t2));
+                ck_assert(fabs(t2 - lb) <= 1e-12 * lb);
+                if (fabs(g) <= 2e-8 * t2) ++near;
+            }
+        }
+    ck_assert_int_ge(tied, 150);
+    ck_assert_int_ge(near, 400);
+}
+END_TEST
+
 /* Mirror-symmetric data (about the chord's perpendicular bisector): the
  * chosen curve has no loop (turns less than pi in total for these mild
  * headings), is itself symmetric, and is the same every time. */
@@ -878,6 +937,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, near_circular_arc);
     tcase_add_test(tc, selection_is_least_total_turning);
     tcase_add_test(tc, selection_matches_the_exhaustive_rule);
+    tcase_add_test(tc, selection_near_ties_at_the_turning_floor);
     tcase_add_test(tc, total_turning_near_cusps_and_end_zeros);
     tcase_add_test(tc, symmetric_data_gives_a_loop_free_symmetric_curve);
     tcase_add_test(tc, bending_energy_matches_adaptive_simpson);

@@ -122,7 +122,11 @@ phf_ph5_hermite_candidates(phf_vec2 p0, phf_real theta0, phf_real m0,
  * candidate whose turning or energy is unknown (a cusp: PHF_E_DEGENERATE
  * from the functions below) counts as +inf and ties only with another
  * unknown one.  Only the winner is built (the others' turning comes from
- * their preimage, same bits).  Same inputs and statuses as
+ * their preimage, same bits), and a candidate whose turning floor (twice
+ * the distance of arg(conj(w0) w2) to the nearest multiple of 2 pi, with
+ * a rounding margin) exceeds the least turning by more than the tie
+ * tolerance is not even measured: it can neither win nor tie, so the
+ * choice is that of the rule above, bit for bit.  Same inputs and statuses as
  * phf_ph5_hermite_candidates(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_hermite(phf_vec2 p0, phf_real theta0, phf_real m0,
