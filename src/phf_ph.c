@@ -649,7 +649,7 @@ static const phf_real gk_wg[4] = {
 
 /* The preimage in power form, w(t) = (a t + b) t + c, and N(t) =
  * Im(conj(w) w') = (n2 t + n1) t + n0 (exactly quadratic: the t^3 term
- * Im(conj(a) a) vanishes), so that a density costs two Horner steps. */
+ * Im(conj(a) a) vanishes), expanded about each panel centre by gk15. */
 typedef struct energy_poly {
     phf_vec2 a, b, c;
     phf_real n2, n1, n0;
@@ -668,29 +668,38 @@ static energy_poly energy_poly_of(const phf_vec2 w[3])
     return e;
 }
 
-/* kappa^2 sigma = 4 N^2 / sigma^3 at t; -1 if sigma = 0.  sigma = |w|^2
- * from w itself (not from a quartic in t), so that it keeps its relative
- * accuracy near a zero of w, where the density peaks. */
-static inline phf_real energy_density(const energy_poly *e, phf_real t)
+/* 4 N^2 / sigma^3 from N and the real and imaginary parts of w; -1 if
+ * sigma = 0. */
+static inline phf_real density_of(phf_real vx, phf_real vy, phf_real n)
 {
-    phf_real vx = (e->a.x * t + e->b.x) * t + e->c.x, vy = (e->a.y * t + e->b.y) * t + e->c.y;
-    phf_real sig = vx * vx + vy * vy, n = (e->n2 * t + e->n1) * t + e->n0;
+    phf_real sig = vx * vx + vy * vy;
     if (!(sig > PHF_R(0.0))) return PHF_R(-1.0);
     return PHF_R(4.0) * n * n / (sig * sig * sig);
 }
 
-/* K15 and |K15 - G7| on [lo, hi]; -1 if sigma vanished at a node. */
+/* K15 and |K15 - G7| on [lo, hi]; -1 if sigma vanished at a node.  The
+ * nodes come in pairs c -+ d about the centre c, so w and N are expanded
+ * there once: w(c -+ d) = (w(c) + a d^2) -+ w'(c) d and likewise N, the
+ * even part shared by the pair (5 products a pair for w and N instead of
+ * 12).  sigma is still |w|^2 from w itself, so that it keeps its relative
+ * accuracy near a zero of w, where the density peaks. */
 static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, phf_real *err)
 {
     phf_real c = PHF_R(0.5) * (lo + hi), h = PHF_R(0.5) * (hi - lo);
-    phf_real fc = energy_density(e, c);
+    phf_real wx = (e->a.x * c + e->b.x) * c + e->c.x, wy = (e->a.y * c + e->b.y) * c + e->c.y;
+    phf_real dx = PHF_R(2.0) * e->a.x * c + e->b.x, dy = PHF_R(2.0) * e->a.y * c + e->b.y;
+    phf_real n = (e->n2 * c + e->n1) * c + e->n0, dn = PHF_R(2.0) * e->n2 * c + e->n1;
+    phf_real fc = density_of(wx, wy, n);
     phf_real sk, sg;
     int j;
     if (fc < PHF_R(0.0)) return -1;
     sk = gk_wk[7] * fc;
     sg = gk_wg[3] * fc;
     for (j = 0; j < 7; ++j) {
-        phf_real f1 = energy_density(e, c - h * gk_x[j]), f2 = energy_density(e, c + h * gk_x[j]);
+        phf_real d = h * gk_x[j], d2 = d * d;
+        phf_real ex = wx + e->a.x * d2, ey = wy + e->a.y * d2, en = n + e->n2 * d2;
+        phf_real ox = dx * d, oy = dy * d, on = dn * d;
+        phf_real f1 = density_of(ex - ox, ey - oy, en - on), f2 = density_of(ex + ox, ey + oy, en + on);
         if (f1 < PHF_R(0.0) || f2 < PHF_R(0.0)) return -1;
         sk += gk_wk[j] * (f1 + f2);
         if (j % 2 == 1) sg += gk_wg[j / 2] * (f1 + f2);

@@ -187,8 +187,8 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * panels graded geometrically (ratio 3) towards each x, the finest of
  * width ~y (y clamped to >= 1e-6), so that no pole lies inside the
  * Bernstein ellipse of ratio 2 + sqrt(3) of any panel.  Then adaptive
- * Gauss-Kronrod (7, 15) (the density from w and N in power form, two
- * Horner steps a node), halving the panel of largest |K15 - G7|, at most
+ * Gauss-Kronrod (7, 15) (the density from w and N expanded about the
+ * panel centre, the even part shared by each symmetric pair of nodes), halving the panel of largest |K15 - G7|, at most
  * 128 panels, until the sum of |K15 - G7| is <= rtol (E + 1e-8 / length)
  * (rtol in [1e-14, 1e-2]; the floor is the energy of a curvature
  * 1e-4 / length over the whole segment, it ends the work on straight
