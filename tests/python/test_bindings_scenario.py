@@ -112,6 +112,11 @@ TEXTS = [
     ('{"format": "phf-scenario/1", "formation": {"speed": 1, "speed": 2}}', "formation.speed: duplicate key"),
     ('{"format": "phf-scenario/1", "area": [0, 0, 1', "malformed JSON: unexpected end of input (truncated?)"),
     ('{"format": "phf-scenario/1",, }', "malformed JSON at line 1, column 29"),
+    # a trailing comma is named, at its bracket, identically by both readers
+    ('{"format": "phf-scenario/1", "name": "x",}',
+     "malformed JSON at line 1, column 42: a trailing comma before '}'"),
+    ('{"format": "phf-scenario/1", "area": [0, 0, 1, 1,\n  ]}',
+     "malformed JSON at line 2, column 3: a trailing comma before ']'"),
     ('[1, 2]', "(document): expected an object, got an array"),
 ]
 
@@ -124,7 +129,8 @@ def test_bad_texts(text, message, tmp_path):
         phf.read_scenario(f)
     assert str(ei.value).startswith(message)
     if PHF_PLAN.exists():
-        assert cli_message(tmp_path, text).startswith(message.split(" at line")[0])
+        expect = message if "trailing comma" in message else message.split(" at line")[0]
+        assert cli_message(tmp_path, text).startswith(expect)
 
 
 def test_nan_and_infinity_tokens_are_not_json(tmp_path):

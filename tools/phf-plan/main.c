@@ -440,7 +440,9 @@ static int select_optimizer(cli_scenario *in, const options *o, phf_opt_registry
     if (phf_opt_registry_find(reg, want, &opt) != PHF_OK || opt == NULL) {
         if (phf_opt_registry_names(reg, names, sizeof names) != PHF_OK && strlen(names) + 6 < sizeof names)
             strcat(names, ", ...");   /* cut at a name boundary */
-        snprintf(msg, sizeof msg, "%s: unknown optimiser \"%s\" (available: %s)",
+        /* From the file: name the file, as every other scenario error does. */
+        snprintf(msg, sizeof msg, "%s%s%s: unknown optimiser \"%s\" (available: %s)",
+                 o->optimizer ? "" : o->scenario, o->optimizer ? "" : ": ",
                  o->optimizer ? "--optimizer" : "planner.optimizer", want, names);
         return input_error(msg);
     }

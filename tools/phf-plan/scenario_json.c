@@ -501,6 +501,25 @@ static int read_document(reader *rd, const cJSON *doc, cli_scenario *out)
 }
 
 /* Line and column (1-based) of byte offset off. */
+static int json_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* The commonest slip, "[1, 2,]" or "{..., }": the parser stopped at (or,
+ * for '}', just after) a closing bracket whose previous non-space character
+ * is a comma.  1 with the bracket's offset.  The Python reader applies the
+ * same rule (bindings/python/phf/_scenario.py), so both say the same. */
+static int trailing_comma(const char *buf, size_t off, size_t *bracket)
+{
+    size_t i = off;
+    while (i > 0 && (json_space(buf[i]) || buf[i] == '\0')) --i;
+    if (buf[i] != '}' && buf[i] != ']') return 0;
+    *bracket = i;
+    while (i > 0 && json_space(buf[i - 1])) --i;
+    return i > 0 && buf[i - 1] == ',';
+}
+
 static void line_col(const char *text, size_t off, int *line, int *col)
 {
     size_t i;
@@ -595,6 +614,14 @@ int cli_read_scenario(const char *text, size_t len, cli_scenario *out, char *err
     if (doc == NULL) {
         const char *at = cJSON_GetErrorPtr();
         off = (at != NULL && at >= buf && at <= buf + len) ? (size_t)(at - buf) : len;
+        size_t bracket;
+        if (len > 0 && trailing_comma(buf, off < len ? off : len - 1, &bracket)) {
+            line_col(buf, bracket, &line, &col);
+            snprintf(err, errcap, "malformed JSON at line %d, column %d: a trailing comma before '%c'", line, col,
+                     buf[bracket]);
+            free(buf);
+            return -1;
+        }
         line_col(buf, off, &line, &col);
         if (off >= len)
             snprintf(err, errcap, "malformed JSON: unexpected end of input (truncated?) at line %d, column %d",

@@ -100,6 +100,16 @@ def _line_col(text, off):
     return line, col
 
 
+def _trailing_comma(text, pos):
+    """The offset of the closing bracket at pos whose previous non-space
+    character is a comma ("[1, 2,]"), else None; the CLI's reader
+    (tools/phf-plan/scenario_json.c) applies the same rule."""
+    if pos >= len(text) or text[pos] not in "}]":
+        return None
+    before = text[:pos].rstrip(" \t\n\r")
+    return pos if before.endswith(",") else None
+
+
 def parse_json(text):
     """JSON text -> Python; duplicate keys, NaN and Infinity are refused
     (ScenarioError, a ValueError)."""
@@ -111,6 +121,11 @@ def parse_json(text):
     except _BadConstant as exc:
         raise ScenarioError(None, "malformed JSON: %s is not a JSON value" % exc.args[0]) from None
     except json.JSONDecodeError as exc:
+        bracket = _trailing_comma(text, exc.pos)
+        if bracket is not None:
+            line, col = _line_col(text, bracket)
+            raise ScenarioError(None, "malformed JSON at line %d, column %d: a trailing comma before '%s'"
+                                % (line, col, text[bracket])) from None
         if exc.pos >= len(text.rstrip()):
             raise ScenarioError(None, "malformed JSON: unexpected end of input (truncated?) at line %d, "
                                     "column %d" % (exc.lineno, exc.colno)) from None
