@@ -93,6 +93,31 @@ def test_same_document_as_the_cli(plan1, tmp_path):
     assert json.loads(out.read_text()) == p
 
 
+NLOPT_BUILT = os.environ.get("PHF_NLOPT_LIBRARY") or Path(
+    os.environ.get("PHF_LIBRARY") or REPO / "build" / "lib" / "libphf.so").with_name("libphf_nlopt.so").exists()
+
+
+@pytest.mark.skipif(not NLOPT_BUILT, reason="the NLopt plugin is not built (apt-get install libnlopt-dev)")
+def test_nlopt_plugin_is_loaded_and_plans_like_the_cli(tmp_path):
+    """With the plugin built beside libphf, its optimisers are registered
+    after the built-ins and plan through phf.plan exactly as through
+    phf-plan --optimizer."""
+    names = phf.optimizers()
+    assert phf.PLUGIN_PATH is not None
+    assert names[:4] == ["mhpsga", "hpsga", "mhpsga-div", "hpsga-div"]
+    assert "nlopt:LN_SBPLX" in names and "mhpsga+LN_BOBYQA" in names
+    p = phf.plan(SCENARIOS / "paper-pose3.json", optimizer="nlopt:LN_SBPLX", seed=3)
+    assert p["planner"]["optimizer"] == "nlopt:LN_SBPLX"
+    assert p["status"] == "ok" and verify_plan(p, paper(3)).ok
+    if PHF_PLAN.exists():
+        out = tmp_path / "plan.json"
+        r = subprocess.run([str(PHF_PLAN), str(SCENARIOS / "paper-pose3.json"), "-o", str(out), "--quiet",
+                            "--seed", "3", "--optimizer", "nlopt:LN_SBPLX"], capture_output=True, text=True,
+                           timeout=120)
+        assert r.returncode == 0, r.stderr
+        assert json.loads(out.read_text()) == p
+
+
 def test_optimizer_budget_progress():
     calls = []
     p = phf.plan(paper(), optimizer="hpsga", budget=600,

@@ -474,10 +474,20 @@ def waypoint_graph(scenario, radar_d_min=0.05):
 
 
 # ---- optimisers, scenarios, plans ----------------------------------------------------------
+# The NLopt plugin, when it is built next to libphf (or named by
+# $PHF_NLOPT_LIBRARY): kept referenced, since registries point into it.
+_PLUGIN, PLUGIN_PATH = L.open_plugin(LIB.path)
+
+
 def _registry():
+    """The built-in optimisers, then the NLopt plugin's when it is loaded."""
     _need("optim")
     reg = L.OptRegistry()
     _call("phf_opt_registry_init", _byref(reg))
+    if _PLUGIN is not None:
+        st = _PLUGIN.phf_nlopt_register(ctypes.addressof(reg))
+        if st != 0:
+            raise error_for(st, "phf_nlopt_register")
     return reg
 
 
@@ -488,7 +498,8 @@ def _registry_names(reg):
 
 
 def optimizers():
-    """Names of the optimisers the library registers (built-ins first)."""
+    """Names of the optimisers the library registers: the built-ins, then
+    the NLopt plugin's ("nlopt:...") when it is loaded (PLUGIN_PATH)."""
     return [s for s in _registry_names(_registry()).split(", ") if s]
 
 

@@ -604,6 +604,27 @@ def check_layouts(lib, layouts=None, probes=None):
     return lib
 
 
+def open_plugin(lib_path, env=None):
+    """(CDLL, path) of the NLopt optimiser plugin (plugins/nlopt), or
+    (None, None) when there is none: $PHF_NLOPT_LIBRARY (an error if it
+    cannot be opened), else libphf_nlopt.so beside libphf.  The plugin
+    links against libphf's soname, so it shares the libphf loaded here."""
+    env = os.environ if env is None else env
+    explicit = env.get("PHF_NLOPT_LIBRARY")
+    cand = Path(explicit) if explicit else Path(lib_path).with_name("libphf_nlopt.so")
+    if not explicit and not cand.exists():
+        return None, None
+    try:
+        cdll = ctypes.CDLL(str(cand))
+        cdll.phf_nlopt_register.restype = ctypes.c_int
+        cdll.phf_nlopt_register.argtypes = [ctypes.c_void_p]
+        return cdll, cand
+    except (OSError, AttributeError) as exc:
+        if explicit:
+            raise ImportError("PHF_NLOPT_LIBRARY=%s: %s" % (cand, exc)) from None
+        return None, None
+
+
 def load(path=None, env=None):
     """Loads and checks libphf (path, else the library found at import).
     Raises ImportError when it is missing or does not match the mirrors."""
