@@ -58,8 +58,10 @@
 #define M_LO PHF_R(0.25)
 #define M_HI PHF_R(1.6)
 #define CHI_SPAN (PHF_PI / PHF_R(4.0))
-/* The extra clearance (km) asked of the sampled path, so that the optimum
- * also passes the exact checks between samples (limits: PHF_PLAN_MARGIN). */
+/* The relative tightening of the limits inside the optimiser (shared with
+ * the sampling, phf_internal_plan.h), and the extra clearance (km) asked of
+ * the sampled path, so that the optimum also passes the exact checks
+ * between samples. */
 #define MARGIN PHF_PLAN_MARGIN
 #define CLEARANCE_MARGIN PHF_R(0.02)
 /* Work limits of the certified checks. */
