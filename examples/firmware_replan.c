@@ -23,9 +23,10 @@
 #include "fw_io.h"            /* firmware/: fw_puts, fw_dec */
 
 /* ---- Static memory: the whole planner state, no heap ---------------------
- * About 240 KiB at the default capacities (`make size`: the workspace is
- * 208 KiB of it); place it in the RAM you want (a linker section attribute
- * works here).  Stack: see doc/FOOTPRINT.md (about 13 KB worst case). */
+ * About 282 KiB at the default capacities (`make size`: the workspace is
+ * 225 KiB of it, each result 26.5 KiB); place it in the RAM you want (a
+ * linker section attribute works here).  Stack: under 4 KiB (3 936 B
+ * worst case, doc/FOOTPRINT.md). */
 static phf_plan_workspace g_ws;
 static phf_plan_result g_result[2];     /* double buffer: one flown, one being computed */
 static phf_scenario g_mission;
@@ -33,9 +34,9 @@ static phf_plan_settings g_settings;
 static phf_waypoint g_warm[PHF_MAX_WAYPOINTS];
 
 /* Fitness evaluations allowed per optimisation stage in flight.  One
- * evaluation costs about 1e5 instructions on the Cortex-M7 and nearly all
+ * evaluation costs about 35 k instructions on the Cortex-M7 and nearly all
  * of a replan is evaluations, so this bounds its time: 2 x 1500
- * evaluations ~ 0.3e9 instructions, 0.6-1.2 s at 480 MHz
+ * evaluations ~ 0.1e9 instructions, 0.2-0.4 s at 480 MHz
  * (doc/FOOTPRINT.md). */
 #define REPLAN_BUDGET 1500L
 
