@@ -23,8 +23,8 @@
 #include "fw_io.h"            /* firmware/: fw_puts, fw_dec */
 
 /* ---- Static memory: the whole planner state, no heap ---------------------
- * About 282 KiB at the default capacities (`make size`: the workspace is
- * 225 KiB of it, each result 26.5 KiB); place it in the RAM you want (a
+ * About 283 KiB at the default capacities (`make size`: the workspace is
+ * 226 KiB of it, each result 26.5 KiB); place it in the RAM you want (a
  * linker section attribute works here).  Stack: under 4 KiB (3 936 B
  * worst case, doc/FOOTPRINT.md). */
 static phf_plan_workspace g_ws;

@@ -328,6 +328,17 @@ static phf_real waypoint_dkappa(const phf_plan_scratch *x, int i)
 }
 #endif
 
+/* Does G1 segment k have the inputs of the previous evaluation's? (Bit
+ * for bit: the same inputs give the same segment and sums.) */
+static int memo_matches(const phf_plan_scratch *x, int k)
+{
+    const phf_segment_memo *c = &x->memo[k];
+    return c->valid && memcmp(&c->heading0, &x->heading[k], sizeof c->heading0) == 0 &&
+           memcmp(&c->m0, &x->m[k], sizeof c->m0) == 0 &&
+           memcmp(&c->heading1, &x->heading[k + 1], sizeof c->heading1) == 0 &&
+           memcmp(&c->m1, &x->m[k + 1], sizeof c->m1) == 0;
+}
+
 /* G2 legs: the G3 triarc with the waypoint_dkappa() rates at interior
  * waypoints (free at start and goal), so that neighbouring legs join with
  * continuous curvature rate; where its refinement does not converge the
@@ -350,9 +361,13 @@ static phf_status build_segments(phf_plan_scratch *x)
 #else
             st = PHF_E_BAD_ARG;   /* unreachable: check_settings refuses G2 */
 #endif
-        } else
+        } else if (memo_matches(x, k)) {
+            st = PHF_OK;   /* x->seg[k] is still the segment these inputs give */
+        } else {
+            x->memo[k].valid = 0;
             st = phf_ph5_hermite_ws(x->p[k], x->heading[k], x->m[k],
                                     x->p[k + 1], x->heading[k + 1], x->m[k + 1], &x->seg[k], &x->energy);
+        }
         if (st != PHF_OK) return st;
     }
     return PHF_OK;
@@ -363,10 +378,52 @@ static phf_status build_segments(phf_plan_scratch *x)
 #define SCREEN_DEPTH 6
 
 /* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
-static phf_real evaluate_path(phf_plan_scratch *x)
+/* What segment k adds to the fitness: its bending energy (*energy) and
+ * its violations and radar cost (*out, from zero). */
+static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)
 {
     const phf_threat_map *map = &x->sc->map;
-    phf_real r = x->sc->formation.safety_radius;
+    const phf_ph5 *seg = &x->seg[k];
+    phf_real r = x->sc->formation.safety_radius, err;
+    phf_violation v;
+    int clear;
+    out->violation = PHF_R(0.0); out->violated = 0; out->radar = PHF_R(0.0);
+    *energy = PHF_R(0.0);
+    if (phf_ph5_bending_energy_ws(seg, ENERGY_RTOL, energy, &err, &x->energy) != PHF_OK) {
+        out->violated = 1; out->violation += PHF_R(1.0);
+    }
+    /* The map was validated in phf_plan.  A certified clear segment adds
+     * nothing; otherwise the graded violation of the threats the screen
+     * could not prove clear. */
+    if (phf_bezier_screened_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0), SCREEN_DEPTH,
+                                      x->np_seg, &clear, &v) != PHF_OK) {
+        out->violated = 1; out->violation += PHF_R(1.0);
+    } else if (!clear && (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0))) {
+        out->violated = 1;
+        out->violation += (v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3));
+    }
+    phf_plan_sample_segment(x, seg, out);
+}
+
+/* segment_terms, or for a G1 segment whose inputs recur, what it gave then. */
+static void segment_terms_memo(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)
+{
+    phf_segment_memo *c = &x->memo[k];
+    if (x->pieces > 1) { segment_terms(x, k, energy, out); return; }
+    if (!c->valid) {   /* build_segments made it anew */
+        segment_terms(x, k, &c->energy, out);
+        c->heading0 = x->heading[k]; c->m0 = x->m[k];
+        c->heading1 = x->heading[k + 1]; c->m1 = x->m[k + 1];
+        c->violation = out->violation; c->violated = out->violated; c->radar = out->radar;
+        c->valid = 1;
+    }
+    *energy = c->energy;
+    out->violation = c->violation; out->violated = c->violated; out->radar = c->radar;
+}
+
+/* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
+static phf_real evaluate_path(phf_plan_scratch *x)
+{
     phf_sample_sums sums = { PHF_R(0.0), 0, PHF_R(0.0) };
     phf_real len = PHF_R(0.0), bend = PHF_R(0.0);
     int k;
@@ -376,26 +433,14 @@ static phf_real evaluate_path(phf_plan_scratch *x)
         return fitness_from_cost(&x->cost, x->set);
     }
     for (k = 0; k < x->n_seg; ++k) {
-        const phf_ph5 *seg = &x->seg[k];
-        phf_real e = PHF_R(0.0), err;
-        phf_violation v;
-        int clear;
-        len += seg->length;
-        if (phf_ph5_bending_energy_ws(seg, ENERGY_RTOL, &e, &err, &x->energy) != PHF_OK) {
-            sums.violated = 1; sums.violation += PHF_R(1.0);
-        }
+        phf_sample_sums s;
+        phf_real e;
+        segment_terms_memo(x, k, &e, &s);
+        len += x->seg[k].length;
         bend += e;
-        /* The map was validated in phf_plan.  A certified clear segment adds
-         * nothing; otherwise the graded violation of the threats the screen
-         * could not prove clear. */
-        if (phf_bezier_screened_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0), SCREEN_DEPTH,
-                                          x->np_seg, &clear, &v) != PHF_OK) {
-            sums.violated = 1; sums.violation += PHF_R(1.0);
-        } else if (!clear && (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0))) {
-            sums.violated = 1;
-            sums.violation += (v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3));
-        }
-        phf_plan_sample_segment(x, seg, &sums);
+        sums.violation += s.violation;
+        sums.violated |= s.violated;
+        sums.radar += s.radar;
     }
     x->cost.length = len;
     x->cost.bending = bend;
@@ -692,6 +737,7 @@ static phf_status plan_stage2(phf_plan_workspace *ws, phf_plan_result *res)
         }
     }
     for (j = 0; j < dim; ++j) guess[j] = phf_clamp(guess[j], ws->problem.lower[j], ws->problem.upper[j]);
+    for (j = 0; j + 1 < x->n; ++j) x->memo[j].valid = 0;   /* stage 1 moved the waypoints */
     if ((st = run_stage(ws, 2, stage2_fitness, dim, guess, res)) != PHF_OK) return st;
     stage2_decode(x, ws->opt_result.x);
     (void)evaluate_path(x);          /* leaves the best path's segments and cost in x */

@@ -422,6 +422,59 @@ static phf_status probe_run(const phf_optimizer *self, const phf_opt_problem *pb
     return PHF_OK;
 }
 
+/* Stage 2 reuses what a G1 segment gave at the previous evaluation when its
+ * inputs recur.  An optimiser of the test's own evaluates a particle, then
+ * the same particle with one coordinate changed (the other segments recur),
+ * then an unrelated particle (nothing recurs), then the changed one again:
+ * the two values of the changed particle must be the same bits. */
+static int g_memo_checked;
+
+static phf_status memo_probe_run(const phf_optimizer *self, const phf_opt_problem *pb,
+                                 const phf_opt_settings *st, phf_opt_workspace *w, phf_opt_result *out)
+{
+    phf_rng r;
+    phf_real x[PHF_MAX_DIM], y[PHF_MAX_DIM], z[PHF_MAX_DIM];
+    int t, j;
+    (void)self; (void)st; (void)w;
+    memset(out, 0, sizeof *out);
+    out->dim = pb->dim;
+    phf_rng_seed(&r, 9u, 3u);
+    for (j = 0; j < pb->dim; ++j) x[j] = pb->x0 ? pb->x0[j] : 0.5 * (pb->lower[j] + pb->upper[j]);
+    out->fitness = pb->fitness(x, pb->dim, pb->fitness_data);
+    memcpy(out->x, x, sizeof x);
+    if (pb->dim < 4) return PHF_OK;   /* stage 1, or a path too short to reuse anything */
+    for (t = 0; t < 200; ++t) {
+        phf_real f_warm, f_cold;
+        int c = (int)phf_rng_below(&r, (uint32_t)pb->dim);
+        for (j = 0; j < pb->dim; ++j) x[j] = test_uniform(&r, pb->lower[j], pb->upper[j]);
+        for (j = 0; j < pb->dim; ++j) y[j] = j == c ? test_uniform(&r, pb->lower[j], pb->upper[j]) : x[j];
+        for (j = 0; j < pb->dim; ++j) z[j] = test_uniform(&r, pb->lower[j], pb->upper[j]);
+        (void)pb->fitness(x, pb->dim, pb->fitness_data);
+        f_warm = pb->fitness(y, pb->dim, pb->fitness_data);      /* all but one or two segments recur */
+        (void)pb->fitness(z, pb->dim, pb->fitness_data);
+        f_cold = pb->fitness(y, pb->dim, pb->fitness_data);      /* after z: nothing recurs */
+        ck_assert_msg(memcmp(&f_warm, &f_cold, sizeof f_warm) == 0, "reused %.17g, fresh %.17g", f_warm, f_cold);
+        ++g_memo_checked;
+    }
+    return PHF_OK;
+}
+
+START_TEST(stage2_reused_segments_give_the_fresh_fitness)
+{
+    static const phf_optimizer probe = { "test-memo", NULL, memo_probe_run, NULL };
+    phf_scenario sc;
+    phf_plan_settings set;
+    int i;
+    g_memo_checked = 0;
+    for (i = 0; i < PAPER_POSE_COUNT; ++i) {
+        paper_pose_fill[i](&sc, &set);
+        set.optimizer = &probe;
+        ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    }
+    ck_assert_int_ge(g_memo_checked, 4 * 200);
+}
+END_TEST
+
 START_TEST(stage1_fitness_equals_the_public_geometry)
 {
     static const phf_optimizer probe = { "test-probe", NULL, probe_run, NULL };
@@ -459,6 +512,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
     tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
+    tcase_add_test(tc, stage2_reused_segments_give_the_fresh_fitness);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -205,6 +205,21 @@ typedef struct phf_sample_limits {
     phf_real kappa_vertex[PHF_MAX_SLOTS];    /* |y| / |slot|^2 (1/km), where Q has that minimum */
 } phf_sample_limits;
 
+/* What one G1 segment added to the stage-2 fitness at the previous
+ * evaluation (internal, part of the workspace; not an API).  A mutation
+ * changes one or two coordinates of a particle that was usually the one
+ * evaluated just before, so the segments away from them recur bit for bit
+ * (6-9 % of the segments on the paper poses): those are neither built,
+ * integrated nor sampled again. */
+typedef struct phf_segment_memo {
+    int valid;                               /* the fields below are this segment's */
+    phf_real heading0, m0, heading1, m1;     /* its inputs besides the (fixed) waypoints */
+    phf_real energy;                         /* bending energy, 1/km */
+    phf_real violation;                      /* its sum of normalised violations */
+    int violated;
+    phf_real radar;                          /* its per-UAV radar cost, 1/km^3 */
+} phf_segment_memo;
+
 /* Internal state of a planning run (part of the workspace; not an API). */
 typedef struct phf_plan_scratch {
     const struct phf_scenario *sc;
@@ -223,6 +238,7 @@ typedef struct phf_plan_scratch {
     int np_seg;                              /* penalty and radar samples per segment */
     int rate_misses;                         /* G2 legs of the last build without G3 */
     phf_ph5 seg[PHF_MAX_SEGMENTS];           /* segments of the last evaluation */
+    phf_segment_memo memo[PHF_MAX_WAYPOINTS - 1];  /* G1: what each added to it */
     phf_plan_cost cost;                      /* of the last evaluation */
     int stage;                               /* 1 or 2, for progress reports */
     int stopped;

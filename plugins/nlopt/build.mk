@@ -20,6 +20,8 @@ NLOPT_HAVE_PLAN := $(if $(wildcard include/phf/phf_plan.h),-DPHF_HAVE_PLAN,)
 
 TOOL_TARGETS += $(NLOPT_PLUGIN_A) $(NLOPT_PLUGIN_SO)
 PLUGIN_TESTS += $(NLOPT_PLUGIN_TEST)
+# The Python bindings load the plugin from beside libphf.so.
+test-python: $(NLOPT_PLUGIN_SO)
 
 $(NLOPT_PLUGIN_OBJ): plugins/nlopt/phf_nlopt.c plugins/nlopt/phf_nlopt.h $(HDRS)
 	@mkdir -p $(dir $@)

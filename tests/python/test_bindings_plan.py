@@ -5,6 +5,7 @@ the verifier itself shown to catch broken plans."""
 import copy
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -97,7 +98,14 @@ NLOPT_BUILT = os.environ.get("PHF_NLOPT_LIBRARY") or Path(
     os.environ.get("PHF_LIBRARY") or REPO / "build" / "lib" / "libphf.so").with_name("libphf_nlopt.so").exists()
 
 
-@pytest.mark.skipif(not NLOPT_BUILT, reason="the NLopt plugin is not built (apt-get install libnlopt-dev)")
+# Built whenever pkg-config finds NLopt (plugins/nlopt/build.mk): then the
+# test must run, not skip.
+NLOPT_EXPECTED = NLOPT_BUILT or (shutil.which("pkg-config") is not None and subprocess.run(
+    ["pkg-config", "--exists", "nlopt"]).returncode == 0)
+
+
+@pytest.mark.skipif(not NLOPT_EXPECTED,
+                    reason="NLopt is not installed, so the plugin is not built (apt-get install libnlopt-dev)")
 def test_nlopt_plugin_is_loaded_and_plans_like_the_cli(tmp_path):
     """With the plugin built beside libphf, its optimisers are registered
     after the built-ins and plan through phf.plan exactly as through
