@@ -34,7 +34,7 @@ static phf_plan_settings g_settings;
 static phf_waypoint g_warm[PHF_MAX_WAYPOINTS];
 
 /* Fitness evaluations allowed per optimisation stage in flight.  One
- * evaluation costs about 35 k instructions on the Cortex-M7 and nearly all
+ * evaluation costs about 33 k instructions on the Cortex-M7 and nearly all
  * of a replan is evaluations, so this bounds its time: 2 x 1500
  * evaluations ~ 0.1e9 instructions, 0.2-0.4 s at 480 MHz
  * (doc/FOOTPRINT.md). */
