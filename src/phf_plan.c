@@ -408,8 +408,9 @@ static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_samp
 /* segment_terms, or for a G1 segment whose inputs recur, what it gave then. */
 static void segment_terms_memo(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)
 {
-    phf_segment_memo *c = &x->memo[k];
-    if (x->pieces > 1) { segment_terms(x, k, energy, out); return; }
+    phf_segment_memo *c;
+    if (x->pieces > 1) { segment_terms(x, k, energy, out); return; }   /* G2: k runs past the memo */
+    c = &x->memo[k];
     if (!c->valid) {   /* build_segments made it anew */
         segment_terms(x, k, &c->energy, out);
         c->heading0 = x->heading[k]; c->m0 = x->m[k];
