@@ -377,7 +377,6 @@ static phf_status build_segments(phf_plan_scratch *x)
  * as "look closer" (the graded violation is measured). */
 #define SCREEN_DEPTH 6
 
-/* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
 /* What segment k adds to the fitness: its bending energy (*energy) and
  * its violations and radar cost (*out, from zero). */
 static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)

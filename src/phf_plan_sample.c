@@ -16,7 +16,9 @@
  *    ends as foci holds it), and every UAV lies within the safety radius
  *    of the centre.
  * The sums are those of evaluating every sample, in the same order, up to
- * the rounding of a sampled excess that the screen proves <= 0.
+ * rounding: the centre comes from a power form (not de Casteljau) and a
+ * UAV's speed factor is sqrt(Q), which round differently in the last bits,
+ * and a sampled excess the screen proves <= 0 could round above 0.
  */
 #include "phf_internal_plan.h"
 #include "phf_internal_formation.h"
@@ -362,8 +364,6 @@ static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
     return disc_in_reach(c, p, PHF_R(0.0), r);
 }
 
-/* Sample t (trapezoid weight wt): the limits when `limits`, the radar
- * cost when `radar`. */
 /* Limits of UAV u at a sample with centre curvature kappa and rate dkappa. */
 static void uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dkappa, phf_sample_sums *out)
 {
