@@ -16,7 +16,12 @@
  * points' box dismisses, and it stops at the first sign that the curve is
  * not proven clear; its searches measure each subdivision point once and
  * skip the separation bound where it cannot decide (the same pieces and
- * the same decisions as phf_bezier_clearance's). */
+ * the same decisions as phf_bezier_clearance's).  Exactly the same points
+ * down to depth 36 / n_ctrl (the halves kept whole; the planner's depth 6
+ * for a quintic); deeper, a subdivision point may round differently
+ * (~1e-16 of the curve's extent, far inside the 1e-12 allowance), so a
+ * verdict could differ only for a distance within rounding of r.  Both
+ * stay certified. */
 int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
                             phf_real margin, int max_depth);
 
