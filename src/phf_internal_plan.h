@@ -28,7 +28,11 @@ void phf_plan_sample_setup(phf_plan_scratch *x);
  * over the limits tightened by PHF_PLAN_MARGIN (x->limits), and each UAV's radar cost
  * (trapezoid rule over the samples, ds_uav = (speed / V_f) ds).
  * Samples where a certified screen proves that they add nothing are not
- * evaluated: the sums are those of evaluating all of them. */
+ * evaluated.  A run of samples that the screen cannot prove within the
+ * limits and that shows no excess is also checked between its samples
+ * (bisection with the screen, at most 2^2 parts): an excess found there
+ * is added like a sample's.  So the sums are those of evaluating every
+ * sample, plus what the limits lose between samples where that is found. */
 void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out);
 
 #endif /* PHF_INTERNAL_PLAN_H */

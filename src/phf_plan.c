@@ -27,7 +27,9 @@
  *    violations) when anything is violated, so that any feasible path beats
  *    any infeasible one and infeasible ones still have a direction.  The
  *    violations are measured on N_p + 1 samples per segment against limits
- *    tightened by a small MARGIN; the final verdict is certified
+ *    tightened by a small MARGIN, and between the samples where a
+ *    certified screen cannot prove a piece within them (phf_plan_sample.c:
+ *    a sharp rate peak fits between two samples); the final verdict is certified
  *    (phf_geom clearance by subdivision, phf_verify for curvature and every
  *    UAV's exact speed and turn rate).
  *  - Stage 2 clearance term: a segment the certified screen (depth

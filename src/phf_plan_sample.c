@@ -19,6 +19,9 @@
  * rounding: the centre comes from a power form (not de Casteljau) and a
  * UAV's speed factor is sqrt(Q), which round differently in the last bits,
  * and a sampled excess the screen proves <= 0 could round above 0.
+ * One addition: a piece whose limits are sampled without any excess is
+ * also searched between its samples (refine_limits), and the excess found
+ * there is added.
  */
 #include "phf_internal_plan.h"
 #include "phf_internal_formation.h"
@@ -38,19 +41,19 @@ typedef struct sample_ctx {
     phf_real px[6], py[6], ps[6];
 } sample_ctx;
 
-void phf_plan_sample_setup(phf_plan_scratch *x)
+/* The limits tightened by `margin` (relative). */
+static void tightened_limits(const phf_plan_scratch *x, phf_real margin, phf_sample_limits *L)
 {
     const phf_formation *f = &x->sc->formation;
-    phf_sample_limits *L = &x->limits;
     int u;
-    L->kappa_lim = x->kappa_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+    L->kappa_lim = x->kappa_max * (PHF_R(1.0) - margin);
     for (u = 0; u < f->n_slots; ++u) {
         const phf_uav_limits *in = &f->uav[u];
         phf_vec2 sl = f->slot[u];
         phf_real lo, hi;
-        L->lim[u].speed_min = in->speed_min * (PHF_R(1.0) + PHF_PLAN_MARGIN * PHF_R(0.5));
-        L->lim[u].speed_max = in->speed_max * (PHF_R(1.0) - PHF_PLAN_MARGIN * PHF_R(0.5));
-        L->lim[u].turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - PHF_PLAN_MARGIN);
+        L->lim[u].speed_min = in->speed_min * (PHF_R(1.0) + margin * PHF_R(0.5));
+        L->lim[u].speed_max = in->speed_max * (PHF_R(1.0) - margin * PHF_R(0.5));
+        L->lim[u].turn_rate_max = in->turn_rate_max * (PHF_R(1.0) - margin);
         lo = L->lim[u].speed_min / f->speed;
         hi = L->lim[u].speed_max / f->speed;
         L->q_lo[u] = lo * lo;
@@ -60,6 +63,12 @@ void phf_plan_sample_setup(phf_plan_scratch *x)
         L->q_vertex[u] = L->r2[u] > PHF_R(0.0) ? PHF_R(1.0) - sl.y * sl.y / L->r2[u] : PHF_R(1.0);
         L->kappa_vertex[u] = L->r2[u] > PHF_R(0.0) ? phf_fabs(sl.y) / L->r2[u] : PHF_R(0.0);
     }
+}
+
+void phf_plan_sample_setup(phf_plan_scratch *x)
+{
+    tightened_limits(x, PHF_PLAN_MARGIN, &x->limits);
+    tightened_limits(x, PHF_R(0.5) * PHF_PLAN_MARGIN, &x->limits_between);
 }
 
 /* ---- Certified limit screen ---------------------------------------------------- */
@@ -113,10 +122,9 @@ static phf_real max_abs(const phf_real *c, int n)
 /* With |kappa| <= k (1/km) and |dkappa/ds| <= kp (1/km^2), is every UAV
  * surely within its limits?  Q = (1 - kappa y)^2 + (kappa x)^2 is convex
  * in kappa: its range over [-k, k] is at the ends and the vertex. */
-static int uavs_within(const sample_ctx *c, phf_real k, phf_real kp)
+static int uavs_within(const sample_ctx *c, const phf_sample_limits *L, phf_real k, phf_real kp)
 {
     const phf_formation *f = &c->x->sc->formation;
-    const phf_sample_limits *L = c->L;
     int u;
     if (!(k <= L->kappa_lim)) return 0;
     for (u = 0; u < f->n_slots; ++u) {
@@ -142,7 +150,8 @@ static int uavs_within(const sample_ctx *c, phf_real k, phf_real kp)
  * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients:
  * |kappa| <= max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised
  * to degree 8 (all S_i > 0); |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
-static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_real h, int tight)
+static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, const phf_vec2 v[3], phf_real h,
+                               int tight)
 {
     static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
     phf_real s[5], n[3], dn[2], ds[4], s2[9] = { 0 }, n8[9] = { 0 }, m[6] = { 0 };
@@ -177,7 +186,7 @@ static int piece_within_limits(const sample_ctx *c, const phf_vec2 v[3], phf_rea
     BERN_MUL_ADD(dn, 1, s, 4, w14, PHF_R(1.0), m);
     BERN_MUL_ADD(n, 2, ds, 3, w23, PHF_R(-2.0), m);
     kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
-    return uavs_within(c, k, kp);
+    return uavs_within(c, L, k, kp);
 }
 
 /* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
@@ -213,7 +222,7 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
     unsigned mask;
     int width, np = c->x->np_seg;
     /* The cheap bound first: it settles most segments. */
-    if (piece_within_limits(c, c->seg->w, PHF_R(1.0), 0) || piece_within_limits(c, c->seg->w, PHF_R(1.0), 1))
+    if (piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 0) || piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 1))
         return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
     for (width = n_pieces / 2; width >= 1; width /= 2) {
@@ -229,7 +238,7 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
             t0 = (phf_real)j0 / (phf_real)np;
             t1 = (phf_real)j1 / (phf_real)np;
             w_restrict(c->seg->w, t0, t1, v);
-            if (piece_within_limits(c, v, t1 - t0, 0)) mask &= ~part;
+            if (piece_within_limits(c, c->L, v, t1 - t0, 0)) mask &= ~part;
         }
     }
     return mask;
@@ -364,16 +373,22 @@ static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
     return disc_in_reach(c, p, PHF_R(0.0), r);
 }
 
-/* Limits of UAV u at a sample with centre curvature kappa and rate dkappa. */
-static void uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dkappa, phf_sample_sums *out)
+/* Limits of UAV u at a sample with centre curvature kappa and rate dkappa;
+ * 1 when it added an excess. */
+static int uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dkappa, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     phf_real speed, turn, v;
     int which;
-    if (!phf_uav_rates_unchecked(f->slot[u], f->speed, kappa, dkappa, &speed, &turn))
+    if (!phf_uav_rates_unchecked(f->slot[u], f->speed, kappa, dkappa, &speed, &turn)) {
         add_violation(out, PHF_R(1.0));
-    else if ((v = phf_uav_excess(&c->L->lim[u], speed, turn, &which)) > PHF_R(0.0))
+        return 1;
+    }
+    if ((v = phf_uav_excess(&c->L->lim[u], speed, turn, &which)) > PHF_R(0.0)) {
         add_violation(out, v);
+        return 1;
+    }
+    return 0;
 }
 
 /* Radar cost of UAV u at a sample (frame fr, trapezoid weight wt):
@@ -399,26 +414,67 @@ static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, ph
 }
 
 /* Sample t (trapezoid weight wt): the limits when `limits`, the radar
- * cost when `radar`. */
-static void sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
+ * cost when `radar`.  Returns 1 when it added a limit excess. */
+static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     phf_ph5_frame fr;
-    int u;
+    int u, exceeded = 0;
     phf_vec2 centre = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (radar) {
         centre = centre_at(c, t);
         /* Every slot lies within the safety radius of the centre. */
         radar = radar_in_reach(c, centre, f->safety_radius);
-        if (!radar && !limits) return;
+        if (!radar && !limits) return 0;
     }
     phf_ph5_frame_shape(c->seg, t, &fr);
     fr.pos = centre;
-    if (limits && phf_fabs(fr.kappa) > c->L->kappa_lim)
+    if (limits && phf_fabs(fr.kappa) > c->L->kappa_lim) {
         add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
+        exceeded = 1;
+    }
     for (u = 0; u < f->n_slots; ++u) {
-        if (limits) uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
+        if (limits) exceeded |= uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
         if (radar) uav_radar_at(c, u, &fr, wt, out);
+    }
+    return exceeded;
+}
+
+/* ---- Between the samples ---------------------------------------------------- */
+
+/* A piece the screen could not prove and whose samples show no excess may
+ * still exceed a limit between them: a sharp rate peak (a short G2 piece,
+ * a UAV far ahead of the centre) fits between two samples.  Such a piece
+ * is bisected: a part the screen proves within the limits tightened by
+ * half the margin (x->limits_between: then it is within the true limits
+ * with room to spare) is done, otherwise its midpoint is checked like a
+ * sample (against the tightened limits), and the first excess found ends
+ * the search (the penalty then has its direction).  A piece whose maximum
+ * lies just under the tightened limits is proven quickly with the half
+ * margin of slack, where the tightened limits would need the finest parts.
+ * Parts down to 2^-REFINE_DEPTH of the piece; depth first, so the stack
+ * holds at most REFINE_DEPTH + 1 parts. */
+#define REFINE_DEPTH 2
+
+static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sample_sums *out)
+{
+    struct { phf_real a, b; int depth; } stack[REFINE_DEPTH + 1];
+    int top = 1;
+    stack[0].a = t0; stack[0].b = t1; stack[0].depth = 0;
+    while (top > 0) {
+        phf_vec2 v[3];
+        phf_real a, b, m;
+        int depth;
+        --top;
+        a = stack[top].a; b = stack[top].b; depth = stack[top].depth;
+        w_restrict(c->seg->w, a, b, v);
+        if (piece_within_limits(c, &c->x->limits_between, v, b - a, 0)) continue;
+        m = PHF_R(0.5) * (a + b);
+        if (sample_point(c, m, PHF_R(0.0), 1, 0, out)) return;
+        if (depth == REFINE_DEPTH) continue;
+        stack[top].a = m; stack[top].b = b; stack[top].depth = depth + 1;
+        stack[top + 1].a = a; stack[top + 1].b = m; stack[top + 1].depth = depth + 1;
+        top += 2;
     }
 }
 
@@ -442,7 +498,7 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     lim_mask = limit_pieces(&c, n_pieces);
     rad_mask = radar_pieces(&c, n_pieces);
     for (p = 0; p < n_pieces; ++p) {
-        int j, j0, j1;
+        int j, j0, j1, exceeded = 0;
         if (!((lim_mask | rad_mask) >> p & 1u)) continue;
         piece_samples(p, n_pieces, np, &j0, &j1);
         for (j = p == 0 ? j0 : j0 + 1; j <= j1; ++j) {
@@ -452,7 +508,9 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
             int limits = (lim_mask & here) == here, radar = (rad_mask & here) == here;
             phf_real t = (phf_real)j / (phf_real)np;
             phf_real wt = ((j == 0 || j == np) ? PHF_R(0.5) : PHF_R(1.0)) / (phf_real)np;
-            if (limits || radar) sample_point(&c, t, wt, limits, radar, out);
+            if (limits || radar) exceeded |= sample_point(&c, t, wt, limits, radar, out);
         }
+        if ((lim_mask >> p & 1u) && !exceeded)
+            refine_limits(&c, (phf_real)j0 / (phf_real)np, (phf_real)j1 / (phf_real)np, out);
     }
 }

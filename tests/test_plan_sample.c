@@ -56,15 +56,37 @@ static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample
     }
 }
 
+/* The certified verdict (phf_verify): is every limit, tightened by
+ * `margin` as the planner tightens them, kept over the whole segment? */
+static int certified_within(const phf_scenario *sc, const phf_ph5 *seg, double kappa_max, double margin)
+{
+    const phf_formation *f = &sc->formation;
+    phf_check ck;
+    int u;
+    ck_assert_ok(phf_verify_curvature(seg->w, kappa_max * (1.0 - margin), &ck));
+    if (!ck.ok) return 0;
+    for (u = 0; u < f->n_slots; ++u) {
+        const phf_uav_limits *l = &f->uav[u];
+        ck_assert_ok(phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min * (1.0 + 0.5 * margin),
+                                    l->speed_max * (1.0 - 0.5 * margin), l->turn_rate_max * (1.0 - margin), &ck));
+        if (!ck.ok) return 0;
+    }
+    return 1;
+}
+
 /* Random Hermite segments around the paper's map: some cross radars, some
- * turn too hard for the formation, most do neither. */
+ * turn too hard for the formation, most do neither.  The fast sums are
+ * those of every sample, except that a limit excess the samples miss may
+ * be found between them: then the fast violation is larger, and the
+ * certified check confirms that the segment does exceed the tightened
+ * limits somewhere. */
 START_TEST(test_screened_sums_equal_full_sums)
 {
     static phf_plan_scratch x;
     phf_scenario sc;
     phf_plan_settings set;
     phf_rng rng;
-    int trial, n_violated = 0, n_radar = 0, n_clean = 0, n_mixed = 0;
+    int trial, n_violated = 0, n_radar = 0, n_clean = 0, n_mixed = 0, n_between = 0, n_hidden = 0, n_caught = 0;
     static const int nps[4] = { 50, 7, 2, 64 };
     paper_pose_fill[0](&sc, &set);
     phf_rng_seed(&rng, 42u, 7u);
@@ -89,8 +111,21 @@ START_TEST(test_screened_sums_equal_full_sums)
         phf_plan_sample_setup(&x);
         phf_plan_sample_segment(&x, &seg, &fast);
         sample_all(&x, &seg, &full);
-        ck_assert_int_eq(fast.violated, full.violated);
-        ck_assert_rel(fast.violation, full.violation, 1e-12);
+        if (fast.violation > full.violation * (1.0 + 1e-12)) {
+            /* found between the samples: a real excess (not a false alarm) */
+            ck_assert_int_eq(fast.violated, 1);
+            ck_assert_msg(!certified_within(&sc, &seg, x.kappa_max, MARGIN), "trial %d: excess the verifier denies",
+                          trial);
+            ++n_between;
+        } else {
+            ck_assert_int_eq(fast.violated, full.violated);
+            ck_assert_rel(fast.violation, full.violation, 1e-12);
+        }
+        /* A segment breaking the true limits where no sample shows it. */
+        if (!full.violated && !certified_within(&sc, &seg, x.kappa_max, 0.0)) {
+            ++n_hidden;
+            n_caught += fast.violated;
+        }
         /* Positions come from the power form there, de Casteljau here: the
          * same to ~1e-15 of the segment's extent, which 1 / d^4 amplifies
          * by 4 (extent / d) near a radar's centre. */
@@ -105,6 +140,11 @@ START_TEST(test_screened_sums_equal_full_sums)
     ck_assert_int_gt(n_radar, 200);
     ck_assert_int_gt(n_clean, 200);
     ck_assert_int_gt(n_mixed, 50);
+    /* Excesses between the samples were found, and every segment that
+     * breaks the true limits where no sample shows it was penalised. */
+    ck_assert_int_gt(n_between, 20);
+    ck_assert_int_gt(n_hidden, 3);
+    ck_assert_int_eq(n_caught, n_hidden);
 }
 END_TEST
 

@@ -249,6 +249,7 @@ typedef struct phf_plan_scratch {
     phf_ph5_energy_scratch energy;           /* bending-energy quadrature, off the stack */
     phf_leg_screen screen;                   /* stage 1's rectangles and radars per leg */
     phf_sample_limits limits;                /* stage 2's tightened limits */
+    phf_sample_limits limits_between;        /* the same with half the margin (between samples) */
     phf_vec2 start_dir, goal_dir;            /* stage 1: unit start and goal headings */
     phf_real tan_max;                        /* stage 1: tan((pi - 1e-3) / 2), the turn room's cap */
 } phf_plan_scratch;
