@@ -19,7 +19,10 @@
  *     The particle then never gets worse, so x_i == p_i always and step 1 is
  *     a no-op; a candidate bitwise equal to x_i is never evaluated, so the
  *     no-op costs no evaluation (it still draws its random numbers).
- *   - lam is one scalar per crossover (the child lies on the segment).
+ *   - lam is one scalar per crossover (the child lies on the segment),
+ *     computed as x + (1 - lam) (partner - x): exact where the parents
+ *     agree, so crossing a particle with itself (it is its population's
+ *     best) gives it back and costs no evaluation.
  *   - b_k is updated at once when a particle beats it (asynchronous).
  *   - p_c(k), p_m(k) are drawn once per population at the start.
  *   - Migration every migration_interval generations, ring topology: the
@@ -134,7 +137,11 @@ static void crossover(run_ctx *c, int k, const phf_real *partner)
     if (!((phf_real)phf_rng_uniform(&c->rng) < c->ws->p_cross[k])) return;
     lam = phf_rng_range(&c->rng, -a, PHF_R(1.0) + a);
     for (j = 0; j < pb->dim; ++j) {
-        phf_real v = lam * cand[j] + (PHF_R(1.0) - lam) * partner[j];
+        /* lam cand + (1 - lam) partner, in the form that is exact where
+         * the parents agree: a coordinate they share stays bit for bit, so
+         * a crossover with an equal partner is the parent itself (not
+         * evaluated) and an unchanged waypoint keeps its segment's inputs. */
+        phf_real v = cand[j] + (PHF_R(1.0) - lam) * (partner[j] - cand[j]);
         cand[j] = phf_clamp(v, pb->lower[j], pb->upper[j]);
     }
 }

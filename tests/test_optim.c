@@ -339,6 +339,37 @@ START_TEST(migration_is_a_ring_from_k_to_k_plus_1)
 }
 END_TEST
 
+/* A crossover whose partner is the particle itself gives the particle back
+ * bit for bit, so it costs no evaluation.  With a flat fitness nobody moves
+ * (greedy: strictly better only), every crossover fires and no mutation
+ * does: each generation every particle but its population's best is
+ * evaluated once (the crossover with the population best), the best not at
+ * all (both its partners are itself), and the crossover with the personal
+ * best (= the position) never.  Written lam x + (1 - lam) x, most of these
+ * children would differ from x in the last bit and be evaluated. */
+static double flat_cost(const double *x, int n) { (void)x; (void)n; return 1.0; }
+
+START_TEST(crossover_with_itself_costs_no_evaluation)
+{
+    const char *const algos[2] = { "mhpsga", "hpsga" };
+    int a;
+    for (a = 0; a < 2; ++a) {
+        phf_opt_problem pb;
+        phf_opt_settings st;
+        fit_ctx fc;
+        long total, npop;
+        setup(&pb, &st, &fc, flat_cost, 5, -3.0, 7.0, 5u, 0);
+        st.crossover_min = st.crossover_max = 1.0;
+        st.mutation_min = st.mutation_max = 0.0;
+        ck_assert_ok(phf_opt_run(builtin(algos[a]), &pb, &st, &ws, &res));
+        total = (long)st.populations * st.particles;
+        npop = a == 0 ? st.populations : 1;
+        ck_assert_int_eq(res.evaluations, fc.calls);
+        ck_assert_int_eq(res.evaluations, total + (long)st.generations * (total - npop));
+    }
+}
+END_TEST
+
 /* ---- Budget, history, stop ------------------------------------------------ */
 START_TEST(budget_is_honoured_exactly)
 {
@@ -717,6 +748,7 @@ static Suite *make_suite(void)
     tcase_add_loop_test(tc, run_depends_only_on_fitness_order, 0, nb);
     tcase_add_test(tc, one_population_mhpsga_is_hpsga);
     tcase_add_test(tc, migration_is_a_ring_from_k_to_k_plus_1);
+    tcase_add_test(tc, crossover_with_itself_costs_no_evaluation);
     tcase_add_loop_test(tc, budget_is_honoured_exactly, 0, nb);
     tcase_add_loop_test(tc, stop_callback_is_honoured, 0, nb);
     tcase_add_loop_test(tc, warm_start_at_the_optimum_is_returned, 0, nb);
