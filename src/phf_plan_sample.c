@@ -147,15 +147,31 @@ static int uavs_within(const sample_ctx *c, const phf_sample_limits *L, phf_real
  * n = Im(conj(v) v_u) = h N in Bernstein form (sigma_i, n_i as in
  * phf_ph5_from_preimage), kappa = 2 N / sigma^2 and
  * dkappa/ds = 2 (N_t sigma - 2 N sigma_t) / sigma^4 = 2 M / (h^2 sigma^4),
- * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients:
- * |kappa| <= max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised
- * to degree 8 (all S_i > 0); |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
+ * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients: the cheap
+ * |kappa| <= 2 max |n_i| / (h min sigma_i^2), with `tight` also the
+ * tighter max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised to
+ * degree 8 (all S_i > 0), which is tried when the cheap one does not
+ * prove the limits; |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
+static phf_real tight_kappa_bound(const phf_real s[5], const phf_real n[3], phf_real h)
+{
+    static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
+    phf_real s2[9] = { 0 }, n8[9] = { 0 };
+    int i, worst = 0;
+    BERN_MUL_ADD(s, 4, s, 4, w44, PHF_R(1.0), s2);
+    BERN_MUL_ADD(n, 2, one6, 6, w26, PHF_R(1.0), n8);
+    for (i = 0; i <= 8; ++i) {
+        if (!(s2[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
+        /* the largest |n8_i| / s2_i, compared without dividing */
+        if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
+    }
+    return PHF_R(2.0) * phf_fabs(n8[worst]) / (h * s2[worst]);
+}
+
 static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, const phf_vec2 v[3], phf_real h,
                                int tight)
 {
-    static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
-    phf_real s[5], n[3], dn[2], ds[4], s2[9] = { 0 }, n8[9] = { 0 }, m[6] = { 0 };
-    phf_real smin, k = PHF_R(0.0), kp;
+    phf_real s[5], n[3], dn[2], ds[4], m[6] = { 0 };
+    phf_real smin, k, kp;
     int i;
     s[0] = phf_v2_dot(v[0], v[0]);
     s[1] = phf_v2_dot(v[0], v[1]);
@@ -168,25 +184,22 @@ static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, 
     smin = s[0];
     for (i = 1; i < 5; ++i) smin = phf_min(smin, s[i]);
     if (!(smin > PHF_R(0.0))) return 0;
-    if (tight) {
-        BERN_MUL_ADD(s, 4, s, 4, w44, PHF_R(1.0), s2);
-        BERN_MUL_ADD(n, 2, one6, 6, w26, PHF_R(1.0), n8);
-        int worst = 0;
-        for (i = 0; i <= 8; ++i) {
-            if (!(s2[i] > PHF_R(0.0))) return 0;
-            /* the largest |n8_i| / s2_i, compared without dividing */
-            if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
-        }
-        k = PHF_R(2.0) * phf_fabs(n8[worst]) / (h * s2[worst]);
-    } else {
-        k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
-    }
+    k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
+    /* Over the curvature limit even with the tighter bound: no need for kp. */
+    if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(s, n, h))) <= L->kappa_lim)))
+        return 0;
     for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (n[i + 1] - n[i]);
     for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * (s[i + 1] - s[i]);
     BERN_MUL_ADD(dn, 1, s, 4, w14, PHF_R(1.0), m);
     BERN_MUL_ADD(n, 2, ds, 3, w23, PHF_R(-2.0), m);
     kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
-    return uavs_within(c, L, k, kp);
+    if (uavs_within(c, L, k, kp)) return 1;
+    /* The turn rate grows with kappa too: the tighter bound may still prove it. */
+    if (!tight) return 0;
+    {
+        phf_real kt = tight_kappa_bound(s, n, h);
+        return kt < k && uavs_within(c, L, kt, kp);
+    }
 }
 
 /* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
@@ -222,8 +235,7 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
     unsigned mask;
     int width, np = c->x->np_seg;
     /* The cheap bound first: it settles most segments. */
-    if (piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 0) || piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 1))
-        return 0u;
+    if (piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 1)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
     for (width = n_pieces / 2; width >= 1; width /= 2) {
         int first;
@@ -468,7 +480,7 @@ static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sam
         --top;
         a = stack[top].a; b = stack[top].b; depth = stack[top].depth;
         w_restrict(c->seg->w, a, b, v);
-        if (piece_within_limits(c, &c->x->limits_between, v, b - a, 0)) continue;
+        if (piece_within_limits(c, &c->x->limits_between, v, b - a, 1)) continue;
         m = PHF_R(0.5) * (a + b);
         if (sample_point(c, m, PHF_R(0.0), 1, 0, out)) return;
         if (depth == REFINE_DEPTH) continue;
