@@ -234,7 +234,7 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
 {
     unsigned mask;
     int width, np = c->x->np_seg;
-    /* The cheap bound first: it settles most segments. */
+    /* The whole segment with both curvature bounds first: it settles most segments. */
     if (piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 1)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
     for (width = n_pieces / 2; width >= 1; width /= 2) {
