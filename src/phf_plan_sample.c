@@ -148,10 +148,11 @@ static int uavs_within(const sample_ctx *c, const phf_sample_limits *L, phf_real
  * phf_ph5_from_preimage), kappa = 2 N / sigma^2 and
  * dkappa/ds = 2 (N_t sigma - 2 N sigma_t) / sigma^4 = 2 M / (h^2 sigma^4),
  * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients: the cheap
- * |kappa| <= 2 max |n_i| / (h min sigma_i^2), with `tight` also the
- * tighter max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised to
- * degree 8 (all S_i > 0), which is tried when the cheap one does not
- * prove the limits; |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
+ * |kappa| <= 2 max |n_i| / (h min sigma_i^2), and the tighter
+ * max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised to degree 8
+ * (all S_i > 0), tried with `tight` where the cheap one fails the
+ * curvature limit (trying it also for the rates costs more than it saves
+ * on the paper poses); |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
 static phf_real tight_kappa_bound(const phf_real s[5], const phf_real n[3], phf_real h)
 {
     static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
@@ -185,7 +186,8 @@ static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, 
     for (i = 1; i < 5; ++i) smin = phf_min(smin, s[i]);
     if (!(smin > PHF_R(0.0))) return 0;
     k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
-    /* Over the curvature limit even with the tighter bound: no need for kp. */
+    /* Over the curvature limit (with the tighter bound too when `tight`):
+     * no need for kp. */
     if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(s, n, h))) <= L->kappa_lim)))
         return 0;
     for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (n[i + 1] - n[i]);
@@ -193,13 +195,7 @@ static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, 
     BERN_MUL_ADD(dn, 1, s, 4, w14, PHF_R(1.0), m);
     BERN_MUL_ADD(n, 2, ds, 3, w23, PHF_R(-2.0), m);
     kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
-    if (uavs_within(c, L, k, kp)) return 1;
-    /* The turn rate grows with kappa too: the tighter bound may still prove it. */
-    if (!tight) return 0;
-    {
-        phf_real kt = tight_kappa_bound(s, n, h);
-        return kt < k && uavs_within(c, L, kt, kp);
-    }
+    return uavs_within(c, L, k, kp);
 }
 
 /* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
