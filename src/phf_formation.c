@@ -219,13 +219,12 @@ static phf_real q_of(phf_vec2 slot, phf_real kappa, phf_real *a, phf_real *b)
 {
     *a = PHF_R(1.0) - kappa * slot.y;   /* along T */
     *b = kappa * slot.x;                /* along N */
-    return *a * *a + *b * *b;
+    return phf_uav_q(slot, kappa);      /* *a^2 + *b^2 */
 }
 
 phf_real phf_uav_speed_factor(phf_vec2 slot, phf_real kappa)
 {
-    phf_real a, b;
-    return phf_sqrt(q_of(slot, kappa, &a, &b));
+    return phf_sqrt(phf_uav_q(slot, kappa));
 }
 
 static int rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,

@@ -16,6 +16,14 @@ phf_real phf_uav_excess(const phf_uav_limits *lim, phf_real speed, phf_real turn
 int phf_uav_rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,
                             phf_real *uav_speed, phf_real *turn_rate);
 
+/* Q = (1 - kappa y)^2 + (kappa x)^2: a UAV's (speed / V_f)^2 at centre
+ * curvature kappa (1/km), slot (x, y) km; no checks. */
+static inline phf_real phf_uav_q(phf_vec2 slot, phf_real kappa)
+{
+    phf_real a = PHF_R(1.0) - kappa * slot.y, b = kappa * slot.x;
+    return a * a + b * b;
+}
+
 /* sqrt(Q) = |(1 - kappa y, kappa x)|: a UAV's speed over V_f at centre
  * curvature kappa (1/km), slot (x, y) km; no checks. */
 phf_real phf_uav_speed_factor(phf_vec2 slot, phf_real kappa);

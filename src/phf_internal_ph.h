@@ -20,9 +20,10 @@ PHF_WARN_UNUSED phf_status phf_ph5_hermite_ws(phf_vec2 p0, phf_real theta0, phf_
                                               phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
                                               phf_ph5_energy_scratch *scratch);
 
-/* phf_ph5_eval_frame without the position (pos set to 0) and without
- * argument checks (t in [0, 1], seg valid): for samples that need only
- * sigma, the tangent, kappa and dkappa/ds.  Same bits for those. */
-void phf_ph5_frame_shape(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out);
+/* phf_ph5_eval_frame without the position (pos set to 0), the tangent only
+ * when with_tangent (else 0 except at a cusp), and without argument checks
+ * (t in [0, 1], seg valid): for samples that need only sigma, kappa,
+ * dkappa/ds and perhaps the tangent.  Same bits for those. */
+void phf_ph5_frame_shape(const phf_ph5 *seg, phf_real t, int with_tangent, phf_ph5_frame *out);
 
 #endif /* PHF_INTERNAL_PH_H */

@@ -409,9 +409,10 @@ static phf_status seg_check(const phf_ph5 *seg)
     return PHF_OK;
 }
 
-/* What a fitness function samples: no arc length, no heading (no atan2). */
-static void frame_unchecked(const phf_ph5 *seg, phf_real t, int with_pos, phf_ph5_frame *o, phf_vec2 *w_out,
-                            phf_vec2 *dw_out)
+/* What a fitness function samples: no arc length, no heading (no atan2);
+ * the position and the tangent only when asked (else 0). */
+static void frame_unchecked(const phf_ph5 *seg, phf_real t, int with_pos, int with_tangent, phf_ph5_frame *o,
+                            phf_vec2 *w_out, phf_vec2 *dw_out)
 {
     phf_vec2 dw, w = w_eval(seg->w, t, &dw);
     phf_vec2 ddw = phf_v2_scale(phf_v2_add(phf_v2_sub(seg->w[0], phf_v2_scale(seg->w[1], PHF_R(2.0))),
@@ -422,7 +423,7 @@ static void frame_unchecked(const phf_ph5 *seg, phf_real t, int with_pos, phf_ph
     if (sig > PHF_R(0.0)) {
         phf_real n = phf_v2_cross(w, dw), dn = phf_v2_cross(w, ddw);
         phf_real dsig = PHF_R(2.0) * phf_v2_dot(w, dw);
-        o->tangent = phf_v2_scale(phf_cx_mul(w, w), PHF_R(1.0) / sig);
+        o->tangent = with_tangent ? phf_v2_scale(phf_cx_mul(w, w), PHF_R(1.0) / sig) : phf_v2(PHF_R(0.0), PHF_R(0.0));
         o->kappa = PHF_R(2.0) * n / (sig * sig);
         o->dkappa_ds = PHF_R(2.0) * (dn * sig - PHF_R(2.0) * n * dsig) / (sig * sig * sig * sig);
     } else {
@@ -441,7 +442,7 @@ static void eval_unchecked(const phf_ph5 *seg, phf_real t, phf_ph5_point *o)
 {
     phf_ph5_frame f;
     phf_vec2 w, dw;
-    frame_unchecked(seg, t, 1, &f, &w, &dw);
+    frame_unchecked(seg, t, 1, 1, &f, &w, &dw);
     o->t = t;
     o->s = bern_eval(seg->s, 5, t);
     o->pos = f.pos;
@@ -465,7 +466,7 @@ phf_status phf_ph5_eval_frame(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out
     if (!seg || !out) return PHF_E_NULL;
     if (!phf_isfinite(t)) return PHF_E_NONFINITE;
     if (!t_in_unit(t)) return PHF_E_BAD_ARG;
-    frame_unchecked(seg, t, 1, out, &w, &dw);
+    frame_unchecked(seg, t, 1, 1, out, &w, &dw);
     return PHF_OK;
 }
 
@@ -1054,8 +1055,8 @@ phf_status phf_ph5_split(const phf_ph5 *seg, phf_real t, phf_ph5 *left, phf_ph5 
     return PHF_OK;
 }
 
-void phf_ph5_frame_shape(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out)
+void phf_ph5_frame_shape(const phf_ph5 *seg, phf_real t, int with_tangent, phf_ph5_frame *out)
 {
     phf_vec2 w, dw;
-    frame_unchecked(seg, t, 0, out, &w, &dw);
+    frame_unchecked(seg, t, 0, with_tangent, out, &w, &dw);
 }

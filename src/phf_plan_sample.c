@@ -386,13 +386,22 @@ static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
 static int uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dkappa, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
-    phf_real speed, turn, v;
+    const phf_sample_limits *L = c->L;
+    phf_vec2 sl = f->slot[u];
+    phf_real q = phf_uav_q(sl, kappa), speed, turn, v;
     int which;
-    if (!phf_uav_rates_unchecked(f->slot[u], f->speed, kappa, dkappa, &speed, &turn)) {
+    /* Inside the limits, decided without a square root or a division (most
+     * samples): speed V sqrt(Q) within [min, max] is Q within [q_lo, q_hi],
+     * |V (kappa + x kappa' / Q) / 1000| <= limit is |kappa Q + x kappa'| V
+     * <= 1000 limit Q; the excess (<= 0, adding nothing) is not needed. */
+    if (q >= L->q_lo[u] && q <= L->q_hi[u] &&
+        f->speed * phf_fabs(kappa * q + sl.x * dkappa) <= PHF_R(1000.0) * L->lim[u].turn_rate_max * q)
+        return 0;
+    if (!phf_uav_rates_unchecked(sl, f->speed, kappa, dkappa, &speed, &turn)) {
         add_violation(out, PHF_R(1.0));
         return 1;
     }
-    if ((v = phf_uav_excess(&c->L->lim[u], speed, turn, &which)) > PHF_R(0.0)) {
+    if ((v = phf_uav_excess(&L->lim[u], speed, turn, &which)) > PHF_R(0.0)) {
         add_violation(out, v);
         return 1;
     }
@@ -435,7 +444,7 @@ static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits
         radar = radar_in_reach(c, centre, f->safety_radius);
         if (!radar && !limits) return 0;
     }
-    phf_ph5_frame_shape(c->seg, t, &fr);
+    phf_ph5_frame_shape(c->seg, t, radar, &fr);   /* the tangent places the UAVs */
     fr.pos = centre;
     if (limits && phf_fabs(fr.kappa) > c->L->kappa_lim) {
         add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
