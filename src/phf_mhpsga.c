@@ -74,15 +74,19 @@ typedef struct run_ctx {
 } run_ctx;
 
 /* One fitness call: counted, non-finite mapped to the worst fitness.
- * Returns 0 (and sets out_of_budget) when the budget is spent. */
-static int evaluate(run_ctx *c, const phf_real *x, phf_real *f)
+ * Only values above `bar` matter to the caller (-HUGE_VAL: every value):
+ * then the problem's fitness_above may serve.  Returns 0 (and sets
+ * out_of_budget) when the budget is spent. */
+static int evaluate(run_ctx *c, const phf_real *x, phf_real bar, phf_real *f)
 {
+    const phf_opt_problem *pb = c->pb;
     phf_real v;
-    if (c->pb->max_evaluations > 0 && c->evals >= c->pb->max_evaluations) {
+    if (pb->max_evaluations > 0 && c->evals >= pb->max_evaluations) {
         c->out_of_budget = 1;
         return 0;
     }
-    v = c->pb->fitness(x, c->pb->dim, c->pb->fitness_data);
+    v = pb->fitness_above && bar > -(phf_real)HUGE_VAL ? pb->fitness_above(x, pb->dim, bar, pb->fitness_data)
+                                                        : pb->fitness(x, pb->dim, pb->fitness_data);
     ++c->evals;
     *f = phf_isfinite(v) ? v : c->worst;
     return 1;
@@ -123,7 +127,8 @@ static void greedy_try(run_ctx *c, int k, int i)
 {
     phf_real f;
     if (same_vec(c->ws->cand, c->ws->pos[i], c->pb->dim)) return;
-    if (!evaluate(c, c->ws->cand, &f)) return;
+    /* only a fitness above the particle's moves it */
+    if (!evaluate(c, c->ws->cand, c->ws->fit[i], &f)) return;
     if (f > c->ws->fit[i]) move_to(c, k, i, f);
 }
 
@@ -190,7 +195,7 @@ static void step_particle(run_ctx *c, int k, int i)
         greedy_try(c, k, i);
     } else if (!same_vec(ws->cand, ws->pos[i], dim)) {
         phf_real f;
-        if (evaluate(c, ws->cand, &f)) move_to(c, k, i, f);
+        if (evaluate(c, ws->cand, -(phf_real)HUGE_VAL, &f)) move_to(c, k, i, f);
     }
 }
 
@@ -268,7 +273,7 @@ static void initialise(run_ctx *c, const phf_opt_settings *st)
     for (k = 0; k < c->npop; ++k) {
         for (i = ws->first[k]; i < ws->first[k] + ws->count[k]; ++i) {
             /* The budget covers the initial population (checked). */
-            (void)evaluate(c, ws->pos[i], &ws->fit[i]);
+            (void)evaluate(c, ws->pos[i], -(phf_real)HUGE_VAL, &ws->fit[i]);
             copy_vec(ws->best_pos[i], ws->pos[i], pb->dim);
             ws->best_fit[i] = ws->fit[i];
             if (ws->best_fit[i] > ws->best_fit[ws->best[k]]) ws->best[k] = i;

@@ -379,20 +379,35 @@ static phf_status build_segments(phf_plan_scratch *x)
  * as "look closer" (the graded violation is measured). */
 #define SCREEN_DEPTH 6
 
-/* What segment k adds to the fitness: its bending energy (*energy) and
- * its violations and radar cost (*out, from zero). */
-static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)
+/* Segment k's bending energy into x->seg_energy[k] (its memo's when the
+ * memo holds it); 0 and x->seg_energy_bad[k] = 1 when the quadrature
+ * fails (segment_terms then counts it as a violation). */
+static void segment_energy(phf_plan_scratch *x, int k)
+{
+    phf_real err;
+    x->seg_energy_bad[k] = 0;
+    if (x->pieces == 1 && x->memo[k].valid) {
+        x->seg_energy[k] = x->memo[k].energy;
+        return;
+    }
+    x->seg_energy[k] = PHF_R(0.0);
+    if (phf_ph5_bending_energy_ws(&x->seg[k], ENERGY_RTOL, &x->seg_energy[k], &err, &x->energy) != PHF_OK) {
+        x->seg_energy[k] = PHF_R(0.0);
+        x->seg_energy_bad[k] = 1;
+    }
+}
+
+/* What segment k adds besides its energy: its violations and radar cost
+ * (*out, from zero). */
+static void segment_terms(phf_plan_scratch *x, int k, phf_sample_sums *out)
 {
     const phf_threat_map *map = &x->sc->map;
     const phf_ph5 *seg = &x->seg[k];
-    phf_real r = x->sc->formation.safety_radius, err;
+    phf_real r = x->sc->formation.safety_radius;
     phf_violation v;
     int clear;
     out->violation = PHF_R(0.0); out->violated = 0; out->radar = PHF_R(0.0);
-    *energy = PHF_R(0.0);
-    if (phf_ph5_bending_energy_ws(seg, ENERGY_RTOL, energy, &err, &x->energy) != PHF_OK) {
-        out->violated = 1; out->violation += PHF_R(1.0);
-    }
+    if (x->seg_energy_bad[k]) { out->violated = 1; out->violation += PHF_R(1.0); }
     /* The map was validated in phf_plan.  A certified clear segment adds
      * nothing; otherwise the graded violation of the threats the screen
      * could not prove clear. */
@@ -406,43 +421,69 @@ static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_samp
     phf_plan_sample_segment(x, seg, out);
 }
 
-/* segment_terms, or for a G1 segment whose inputs recur, what it gave then. */
-static void segment_terms_memo(phf_plan_scratch *x, int k, phf_real *energy, phf_sample_sums *out)
+/* segment_terms, or for a G1 segment whose inputs recur, what it gave then
+ * (the memo is written only here, with the energy segment_energy gave). */
+static void segment_terms_memo(phf_plan_scratch *x, int k, phf_sample_sums *out)
 {
     phf_segment_memo *c;
-    if (x->pieces > 1) { segment_terms(x, k, energy, out); return; }   /* G2: k runs past the memo */
+    if (x->pieces > 1) { segment_terms(x, k, out); return; }   /* G2: k runs past the memo */
     c = &x->memo[k];
     if (!c->valid) {   /* build_segments made it anew */
-        segment_terms(x, k, &c->energy, out);
+        segment_terms(x, k, out);
         c->heading0 = x->heading[k]; c->m0 = x->m[k];
         c->heading1 = x->heading[k + 1]; c->m1 = x->m[k + 1];
+        c->energy = x->seg_energy[k];
         c->violation = out->violation; c->violated = out->violated; c->radar = out->radar;
         c->valid = 1;
     }
-    *energy = c->energy;
     out->violation = c->violation; out->violated = c->violated; out->radar = c->radar;
 }
 
-/* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost. */
-static phf_real evaluate_path(phf_plan_scratch *x)
+/* Does the cost so far already prove the fitness <= bar?  Every term still
+ * to come is >= 0 and is added in the same order as the full cost's, and
+ * rounded sums and products of non-negative numbers never fall when an
+ * operand grows, so the full fitness is <= the partial one (*f). */
+static int no_better_than(const phf_plan_scratch *x, phf_real len, phf_real bend, const phf_sample_sums *s,
+                          phf_real bar, phf_real *f)
+{
+    phf_plan_cost c;
+    c.length = len;
+    c.bending = bend;
+    c.radar = s->radar;
+    c.penalty = penalty_of(s->violation, s->violated);
+    *f = fitness_from_cost(&c, x->set);
+    return *f > PHF_R(0.0) && *f <= bar;   /* a zero cost proves nothing */
+}
+
+/* Evaluates the path in x->p, x->heading, x->m into x->seg and x->cost.
+ * Only a fitness above `bar` matters (-HUGE_VAL: any): the cheap terms
+ * come first (lengths, then energies, then each segment's violations and
+ * radar cost), and once they prove the fitness <= bar the evaluation stops
+ * and returns that bound (x->cost is then not set). */
+static phf_real evaluate_path(phf_plan_scratch *x, phf_real bar)
 {
     phf_sample_sums sums = { PHF_R(0.0), 0, PHF_R(0.0) };
-    phf_real len = PHF_R(0.0), bend = PHF_R(0.0);
+    phf_real len = PHF_R(0.0), bend = PHF_R(0.0), f;
     int k;
     if (build_segments(x) != PHF_OK) {
         x->cost.length = x->cost.bending = x->cost.radar = PHF_R(0.0);
         x->cost.penalty = PHF_R(1e12);
         return fitness_from_cost(&x->cost, x->set);
     }
+    for (k = 0; k < x->n_seg; ++k) len += x->seg[k].length;
+    if (no_better_than(x, len, bend, &sums, bar, &f)) return f;
+    for (k = 0; k < x->n_seg; ++k) {
+        segment_energy(x, k);
+        bend += x->seg_energy[k];
+    }
+    if (no_better_than(x, len, bend, &sums, bar, &f)) return f;
     for (k = 0; k < x->n_seg; ++k) {
         phf_sample_sums s;
-        phf_real e;
-        segment_terms_memo(x, k, &e, &s);
-        len += x->seg[k].length;
-        bend += e;
+        segment_terms_memo(x, k, &s);
         sums.violation += s.violation;
         sums.violated |= s.violated;
         sums.radar += s.radar;
+        if (k + 1 < x->n_seg && no_better_than(x, len, bend, &sums, bar, &f)) return f;
     }
     x->cost.length = len;
     x->cost.bending = bend;
@@ -457,10 +498,18 @@ static phf_real stage2_fitness(const phf_real *q, int dim, void *data)
     phf_plan_scratch *x = (phf_plan_scratch *)data;
     (void)dim;
     stage2_decode(x, q);
-    return evaluate_path(x);
+    return evaluate_path(x, -(phf_real)HUGE_VAL);
 }
 
-/* ---- Running one stage --------------------------------------------------------- */
+/* stage2_fitness where only a value above bar matters (the optimiser's
+ * fitness_above): the same value when it is above bar. */
+static phf_real stage2_fitness_above(const phf_real *q, int dim, phf_real bar, void *data)
+{
+    phf_plan_scratch *x = (phf_plan_scratch *)data;
+    (void)dim;
+    stage2_decode(x, q);
+    return evaluate_path(x, bar);
+}
 
 static const phf_waypoint *usable_warm_start(const phf_plan_scratch *x);
 
@@ -472,7 +521,8 @@ static const phf_optimizer *chosen_optimizer(phf_plan_scratch *x)
     return &x->builtin;
 }
 
-static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_fn fn, int dim,
+static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_fn fn,
+                            phf_opt_fitness_above_fn fn_above, int dim,
                             const phf_real *guess, phf_plan_result *res)
 {
     phf_plan_scratch *x = &ws->scratch;
@@ -484,6 +534,7 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
     if (!opt) return PHF_E_NOT_FOUND;
     pb->dim = dim;
     pb->fitness = fn;
+    pb->fitness_above = fn_above;
     pb->fitness_data = x;
     pb->max_evaluations = x->set->max_evaluations;
     /* Each stage its own stream of the same seed. */
@@ -714,7 +765,7 @@ static phf_status plan_stage1(phf_plan_workspace *ws, phf_plan_result *res)
         phf_sincos(x->sc->goal.heading, &s, &c); x->goal_dir = phf_v2(c, s);
         phf_sincos(PHF_R(0.5) * (PHF_PI - PHF_R(1e-3)), &s, &c); x->tan_max = s / c;
     }
-    if ((st = run_stage(ws, 1, stage1_fitness, x->n_slide, guess, res)) != PHF_OK) return st;
+    if ((st = run_stage(ws, 1, stage1_fitness, NULL, x->n_slide, guess, res)) != PHF_OK) return st;
     stage1_positions(x, ws->opt_result.x);
     return PHF_OK;
 }
@@ -740,9 +791,9 @@ static phf_status plan_stage2(phf_plan_workspace *ws, phf_plan_result *res)
     }
     for (j = 0; j < dim; ++j) guess[j] = phf_clamp(guess[j], ws->problem.lower[j], ws->problem.upper[j]);
     for (j = 0; j + 1 < x->n; ++j) x->memo[j].valid = 0;   /* stage 1 moved the waypoints */
-    if ((st = run_stage(ws, 2, stage2_fitness, dim, guess, res)) != PHF_OK) return st;
+    if ((st = run_stage(ws, 2, stage2_fitness, stage2_fitness_above, dim, guess, res)) != PHF_OK) return st;
     stage2_decode(x, ws->opt_result.x);
-    (void)evaluate_path(x);          /* leaves the best path's segments and cost in x */
+    (void)evaluate_path(x, -(phf_real)HUGE_VAL);   /* leaves the best path's segments and cost in x */
     return PHF_OK;
 }
 

@@ -370,6 +370,53 @@ START_TEST(crossover_with_itself_costs_no_evaluation)
 }
 END_TEST
 
+/* fitness_above may answer anything <= bar where the fitness is <= bar:
+ * this one answers far below the bar there (as an early stop would) and
+ * counts its calls; the run must be the plain run, bit for bit. */
+typedef struct above_ctx {
+    fit_ctx fc;
+    long above_calls, bar_misses;
+} above_ctx;
+
+static phf_real fitness_above_cb(const phf_real *x, int dim, phf_real bar, void *data)
+{
+    above_ctx *a = (above_ctx *)data;
+    phf_real f = fitness_cb(x, dim, &a->fc);
+    ++a->above_calls;
+    return f > bar ? f : bar - 1e6;
+}
+
+static phf_real fitness_plain_cb(const phf_real *x, int dim, void *data)
+{
+    return fitness_cb(x, dim, &((above_ctx *)data)->fc);
+}
+
+START_TEST(fitness_above_changes_nothing)
+{
+    const phf_optimizer *opt = builtin_at(_i);
+    int greedy = strstr(opt->name, "-div") == NULL;
+    phf_opt_problem pb;
+    phf_opt_settings st;
+    above_ctx ac;
+    memset(&ac, 0, sizeof ac);
+    setup(&pb, &st, &ac.fc, optim_rastrigin, 4, -5.12, 5.12, 17u, 0);
+    pb.fitness = fitness_plain_cb;
+    pb.fitness_data = &ac;
+    ck_assert_ok(phf_opt_run(opt, &pb, &st, &ws, &res));
+    pb.fitness_above = fitness_above_cb;
+    ck_assert_ok(phf_opt_run(opt, &pb, &st, &ws, &res2));
+    ck_assert_int_eq(res2.evaluations, res.evaluations);
+    ck_assert_int_eq(res2.generations, res.generations);
+    ck_assert(res2.fitness == res.fitness);
+    ck_assert(memcmp(res2.x, res.x, sizeof res.x) == 0);
+    ck_assert(memcmp(res2.history, res.history, sizeof res.history) == 0);
+    /* The greedy ones use it for every candidate after the initial
+     * population; the -div ones, which move to every candidate, never. */
+    if (greedy) ck_assert_int_eq(ac.above_calls, res.evaluations - (long)st.populations * st.particles);
+    else ck_assert_int_eq(ac.above_calls, 0);
+}
+END_TEST
+
 /* ---- Budget, history, stop ------------------------------------------------ */
 START_TEST(budget_is_honoured_exactly)
 {
@@ -749,6 +796,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, one_population_mhpsga_is_hpsga);
     tcase_add_test(tc, migration_is_a_ring_from_k_to_k_plus_1);
     tcase_add_test(tc, crossover_with_itself_costs_no_evaluation);
+    tcase_add_loop_test(tc, fitness_above_changes_nothing, 0, nb);
     tcase_add_loop_test(tc, budget_is_honoured_exactly, 0, nb);
     tcase_add_loop_test(tc, stop_callback_is_honoured, 0, nb);
     tcase_add_loop_test(tc, warm_start_at_the_optimum_is_returned, 0, nb);

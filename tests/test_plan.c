@@ -429,26 +429,40 @@ static phf_status probe_run(const phf_optimizer *self, const phf_opt_problem *pb
  * the two values of the changed particle must be the same bits. */
 static int g_memo_checked;
 
+/* A probe's start: out holds the heuristic particle (x0, else the box
+ * centre) and its fitness, so that the plan can finish. */
+static void probe_start(const phf_opt_problem *pb, phf_opt_result *out)
+{
+    int j;
+    memset(out, 0, sizeof *out);
+    out->dim = pb->dim;
+    for (j = 0; j < pb->dim; ++j) out->x[j] = pb->x0 ? pb->x0[j] : 0.5 * (pb->lower[j] + pb->upper[j]);
+    out->fitness = pb->fitness(out->x, pb->dim, pb->fitness_data);
+}
+
+/* x uniform in the box, y = x with one coordinate redrawn (all but one or
+ * two segments recur), z unrelated. */
+static void probe_particles(phf_rng *r, const phf_opt_problem *pb, phf_real *x, phf_real *y, phf_real *z)
+{
+    int c = (int)phf_rng_below(r, (uint32_t)pb->dim), j;
+    for (j = 0; j < pb->dim; ++j) x[j] = test_uniform(r, pb->lower[j], pb->upper[j]);
+    for (j = 0; j < pb->dim; ++j) y[j] = j == c ? test_uniform(r, pb->lower[j], pb->upper[j]) : x[j];
+    for (j = 0; j < pb->dim; ++j) z[j] = test_uniform(r, pb->lower[j], pb->upper[j]);
+}
+
 static phf_status memo_probe_run(const phf_optimizer *self, const phf_opt_problem *pb,
                                  const phf_opt_settings *st, phf_opt_workspace *w, phf_opt_result *out)
 {
     phf_rng r;
     phf_real x[PHF_MAX_DIM], y[PHF_MAX_DIM], z[PHF_MAX_DIM];
-    int t, j;
+    int t;
     (void)self; (void)st; (void)w;
-    memset(out, 0, sizeof *out);
-    out->dim = pb->dim;
     phf_rng_seed(&r, 9u, 3u);
-    for (j = 0; j < pb->dim; ++j) x[j] = pb->x0 ? pb->x0[j] : 0.5 * (pb->lower[j] + pb->upper[j]);
-    out->fitness = pb->fitness(x, pb->dim, pb->fitness_data);
-    memcpy(out->x, x, sizeof x);
+    probe_start(pb, out);
     if (pb->dim < 4) return PHF_OK;   /* stage 1, or a path too short to reuse anything */
     for (t = 0; t < 200; ++t) {
         phf_real f_warm, f_cold;
-        int c = (int)phf_rng_below(&r, (uint32_t)pb->dim);
-        for (j = 0; j < pb->dim; ++j) x[j] = test_uniform(&r, pb->lower[j], pb->upper[j]);
-        for (j = 0; j < pb->dim; ++j) y[j] = j == c ? test_uniform(&r, pb->lower[j], pb->upper[j]) : x[j];
-        for (j = 0; j < pb->dim; ++j) z[j] = test_uniform(&r, pb->lower[j], pb->upper[j]);
+        probe_particles(&r, pb, x, y, z);
         (void)pb->fitness(x, pb->dim, pb->fitness_data);
         f_warm = pb->fitness(y, pb->dim, pb->fitness_data);      /* all but one or two segments recur */
         (void)pb->fitness(z, pb->dim, pb->fitness_data);
@@ -472,6 +486,101 @@ START_TEST(stage2_reused_segments_give_the_fresh_fitness)
         ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
     }
     ck_assert_int_ge(g_memo_checked, 4 * 200);
+}
+END_TEST
+
+/* Stage 2's fitness_above: above the bar the fitness itself, bit for bit;
+ * at or below it a value <= bar (the evaluation may stop early); and an
+ * evaluation that stopped early leaves nothing that changes a later one.
+ * An optimiser of the test's own asks both for random particles and bars
+ * on both sides of the fitness. */
+static int g_above_checked, g_above_stopped;
+
+static phf_status above_probe_run(const phf_optimizer *self, const phf_opt_problem *pb,
+                                  const phf_opt_settings *st, phf_opt_workspace *w, phf_opt_result *out)
+{
+    static const double rel[] = { -0.5, -1e-3, -1e-9, 0.0, 1e-12, 1e-6, 1e-2, 1.0 };
+    phf_rng r;
+    phf_real x[PHF_MAX_DIM], y[PHF_MAX_DIM], z[PHF_MAX_DIM];
+    int t, b;
+    (void)self; (void)st; (void)w;
+    phf_rng_seed(&r, 4u, 1u);
+    probe_start(pb, out);
+    if (!pb->fitness_above) return PHF_OK;   /* stage 1 */
+    for (t = 0; t < 150; ++t) {
+        phf_real f, f1, f2;
+        probe_particles(&r, pb, x, y, z);
+        f = pb->fitness(x, pb->dim, pb->fitness_data);
+        for (b = 0; b < (int)(sizeof rel / sizeof rel[0]); ++b) {
+            phf_real bar = f * (1.0 + rel[b]);
+            phf_real v = pb->fitness_above(x, pb->dim, bar, pb->fitness_data);
+            if (f > bar) ck_assert_msg(memcmp(&v, &f, sizeof v) == 0, "above the bar: %.17g vs %.17g", v, f);
+            else ck_assert_msg(v <= bar, "bar %.17g, fitness %.17g, answer %.17g", bar, f, v);
+            g_above_stopped += !(memcmp(&v, &f, sizeof v) == 0);
+            ++g_above_checked;
+        }
+        /* y shares all but one or two segments with x: stop it early, then
+         * evaluate it in full, then cold (after the unrelated z). */
+        (void)pb->fitness_above(y, pb->dim, 1e300, pb->fitness_data);
+        f1 = pb->fitness(y, pb->dim, pb->fitness_data);
+        (void)pb->fitness(z, pb->dim, pb->fitness_data);
+        f2 = pb->fitness(y, pb->dim, pb->fitness_data);
+        ck_assert_msg(memcmp(&f1, &f2, sizeof f1) == 0, "after an early stop %.17g, cold %.17g", f1, f2);
+    }
+    return PHF_OK;
+}
+
+START_TEST(stage2_fitness_above_is_the_fitness_above_the_bar)
+{
+    static const phf_optimizer probe = { "test-above", NULL, above_probe_run, NULL };
+    phf_scenario sc;
+    phf_plan_settings set;
+    int i, g2;
+    g_above_checked = g_above_stopped = 0;
+    for (g2 = 0; g2 < 2; ++g2) {
+        for (i = 0; i < PAPER_POSE_COUNT; ++i) {
+            paper_pose_fill[i](&sc, &set);
+            set.optimizer = &probe;
+            if (g2) set.continuity = PHF_CONTINUITY_G2;
+            ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+        }
+    }
+    ck_assert_int_ge(g_above_checked, 8 * 150 * 8);
+    ck_assert_int_gt(g_above_stopped, 8 * 150);   /* the early stops were exercised */
+}
+END_TEST
+
+/* The greedy optimiser with the early stops gives the plan it gives without
+ * them (the default mhpsga, behind a wrapper that hides fitness_above). */
+static phf_status hide_above_run(const phf_optimizer *self, const phf_opt_problem *pb,
+                                 const phf_opt_settings *st, phf_opt_workspace *w, phf_opt_result *out)
+{
+    phf_opt_problem plain = *pb;
+    phf_optimizer base;
+    (void)self;
+    ck_assert_ok(phf_opt_builtin(0, &base));
+    plain.fitness_above = NULL;
+    return phf_opt_run(&base, &plain, st, w, out);
+}
+
+START_TEST(early_stops_change_no_plan)
+{
+    static const phf_optimizer hide = { "test-hide-above", NULL, hide_above_run, NULL };
+    static phf_plan_result plain;
+    phf_scenario sc;
+    phf_plan_settings set;
+    int i = _i % PAPER_POSE_COUNT, k;
+    paper_pose_fill[i](&sc, &set);
+    if (_i >= PAPER_POSE_COUNT) set.continuity = PHF_CONTINUITY_G2;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    set.optimizer = &hide;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &plain));
+    ck_assert_int_eq(res.evaluations, plain.evaluations);
+    ck_assert(memcmp(&res.cost, &plain.cost, sizeof res.cost) == 0);
+    ck_assert_int_eq(res.n_segments, plain.n_segments);
+    for (k = 0; k < res.n_segments; ++k)
+        ck_assert(memcmp(res.segment[k].p, plain.segment[k].p, sizeof res.segment[k].p) == 0);
+    ck_assert(memcmp(res.conv, plain.conv, sizeof res.conv) == 0);
 }
 END_TEST
 
@@ -513,6 +622,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
     tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
     tcase_add_test(tc, stage2_reused_segments_give_the_fresh_fitness);
+    tcase_add_test(tc, stage2_fitness_above_is_the_fitness_above_the_bar);
+    tcase_add_loop_test(tc, early_stops_change_no_plan, 0, 2 * PAPER_POSE_COUNT);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -47,6 +47,13 @@ extern "C" {
  * A non-finite return value is the worst possible fitness. */
 typedef phf_real (*phf_opt_fitness_fn)(const phf_real *x, int dim, void *data);
 
+/* The fitness for a caller that needs it only where it exceeds `bar`: it
+ * returns fitness(x) bit for bit when that is > bar, and otherwise any
+ * value <= bar, so it may stop computing as soon as it has proven
+ * fitness(x) <= bar.  A greedy optimiser, which keeps a candidate only
+ * when it is strictly better than the particle's fitness, loses nothing. */
+typedef phf_real (*phf_opt_fitness_above_fn)(const phf_real *x, int dim, phf_real bar, void *data);
+
 /* Called before every generation with the number of generations completed
  * so far (0 right after the initial population, never after the last one),
  * the fitness calls used so far and the best fitness so far.  Nonzero stops
@@ -70,6 +77,12 @@ typedef struct phf_opt_problem {
     /* NULL, or dim finite values placed (clamped to the box) into the
      * initial population as its first particle. */
     const phf_real *x0;
+    /* NULL, or the same fitness with a bar (same fitness_data): an
+     * optimiser may call it instead of `fitness` where only values above
+     * the bar matter (the built-in greedy ones do; each call counts as a
+     * fitness call).  A wrapper that replaces `fitness` must replace or
+     * clear this too. */
+    phf_opt_fitness_above_fn fitness_above;
 } phf_opt_problem;
 
 typedef struct phf_opt_settings {

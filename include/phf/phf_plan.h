@@ -239,6 +239,8 @@ typedef struct phf_plan_scratch {
     int rate_misses;                         /* G2 legs of the last build without G3 */
     phf_ph5 seg[PHF_MAX_SEGMENTS];           /* segments of the last evaluation */
     phf_segment_memo memo[PHF_MAX_WAYPOINTS - 1];  /* G1: what each added to it */
+    phf_real seg_energy[PHF_MAX_SEGMENTS];   /* bending energy of each segment of the evaluation, 1/km */
+    int seg_energy_bad[PHF_MAX_SEGMENTS];    /* 1: its quadrature failed (a violation) */
     phf_plan_cost cost;                      /* of the last evaluation */
     int stage;                               /* 1 or 2, for progress reports */
     int stopped;

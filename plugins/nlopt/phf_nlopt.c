@@ -287,6 +287,7 @@ static phf_status run_chained(run_ctx *c, const entry_config *cfg, const phf_opt
     sub = *c->pb;
     sub.fitness = builtin_fitness;
     sub.fitness_data = c;
+    sub.fitness_above = NULL;   /* every call goes through builtin_fitness's bookkeeping */
     sub.max_evaluations = base_budget;
     sub.stop = builtin_stop;
     sub.stop_data = c;

@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 
 #: PHF_ABI_VERSION of the headers these mirrors were written from.
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 # ---- Capacities (include/phf/phf_config.h defaults) -------------------------
 _DEFAULT_CAPACITIES = {
