@@ -14,6 +14,16 @@
 PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy,
                                                      phf_real *err, phf_ph5_energy_scratch *scratch);
 
+/* The two methods behind it, for the tests.  The closed form (partial
+ * fractions over the zeros of w, see src/phf_ph.c): *energy and *err, a
+ * bound of its rounding error (8 ulp of the sum of its terms' absolute
+ * values), whatever the conditioning; PHF_E_DEGENERATE where it does not
+ * apply (w not quadratic, a real zero of w, overflow).  The adaptive
+ * Gauss-Kronrod quadrature: the contract of phf_ph5_bending_energy. */
+PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err);
+PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy,
+                                                          phf_real *err, phf_ph5_energy_scratch *scratch);
+
 /* phf_ph5_hermite with *scratch (not NULL) for the bending energies of
  * tied candidates. */
 PHF_WARN_UNUSED phf_status phf_ph5_hermite_ws(phf_vec2 p0, phf_real theta0, phf_real m0,

@@ -760,8 +760,8 @@ phf_status phf_ph5_bending_energy(const phf_ph5 *seg, phf_real rtol, phf_real *e
     return phf_ph5_bending_energy_ws(seg, rtol, energy, err, &scratch);
 }
 
-phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
-                                     phf_ph5_energy_scratch *scratch)
+phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                                          phf_ph5_energy_scratch *scratch)
 {
     phf_real *lo, *hi, *val, *er;
     phf_real total, etotal, floor_e;
@@ -811,6 +811,158 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
     *energy = total;
     if (err) *err = etotal;
     return PHF_OK;
+}
+
+/* ---- Bending energy: closed form ----------------------------------------- */
+
+/* Natural logarithm of x in [2^-200, 2^200] (else NaN): x = 2^k m with
+ * m in [sqrt(1/2), sqrt(2)], then ln m = 2 atanh(s), s = (m - 1) / (m + 1),
+ * |s| <= 0.172, by its series to s^23 (the next term is below 1e-19 of
+ * ln m).  Only + - * /: the same bits on every target.  Bounded: at most
+ * 200 halvings or doublings (one or two for the planner's arguments). */
+static phf_real ph_log(phf_real x)
+{
+    const phf_real ln2_hi = PHF_R(6.93147180369123816490e-01), ln2_lo = PHF_R(1.90821492927058770002e-10);
+    phf_real m = x, s, s2, sum;
+    int k = 0, j;
+    while (m > PHF_R(1.4142135623730951) && k < 201) { m *= PHF_R(0.5); ++k; }
+    while (m < PHF_R(0.70710678118654752) && k > -201) { m *= PHF_R(2.0); --k; }
+    if (k > 200 || k < -200 || !(m > PHF_R(0.0))) return (phf_real)NAN;
+    s = (m - PHF_R(1.0)) / (m + PHF_R(1.0));
+    s2 = s * s;
+    sum = PHF_R(1.0) / PHF_R(23.0);
+    for (j = 21; j >= 1; j -= 2) sum = sum * s2 + PHF_R(1.0) / (phf_real)j;
+    return (phf_real)k * ln2_hi + ((phf_real)k * ln2_lo + PHF_R(2.0) * s * sum);
+}
+
+static phf_real cx_n1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
+
+static phf_vec2 cx_inv(phf_vec2 z)
+{
+    phf_real d = phf_v2_dot(z, z);
+    return phf_v2(z.x / d, -z.y / d);
+}
+
+/* With w = a (t - z1)(t - z2), the density on the real line is the rational
+ * function 4 N^2 / sigma^3 = -(w' wb - w wb')^2 / (w wb)^3, wb(t) =
+ * conj(a) (t - conj z1)(t - conj z2), with triple poles at z1, z2 and their
+ * conjugates.  Its Laurent coefficients at p = z1 (o = z2), from w = (t - p)
+ * a (t - o) and Taylor expansion of the rest to second order, come out in
+ * the reciprocal distances A = 1/(p - o), u = 1/(p - conj p), v = 1/(p -
+ * conj o) alone (k = A u v / |a|^2):
+ *     c3 = -k,  c2 = -(A - 3 (u + v)) k,
+ *     c1 = (2 A^2 + A (u + v) - 6 (u^2 + v^2) - 7 u v) k,
+ * so no polynomial is evaluated at a complex point and the coefficients
+ * keep full relative accuracy.  Over [0, 1] the pole gives
+ *     -c3/2 (r1^2 - r0^2) - c2 (r1 - r0) + c1 Log((p - 1) / p),
+ * r0 = -1/p, r1 = 1/(1 - p) (r1 - r0 = 1/(p (1 - p)), r1 + r0 = (2p - 1)
+ * (r1 - r0)); the Log is continuous along [0, 1] because -p and 1 - p lie
+ * in the same half plane.  The energy is twice the real part of the sum
+ * over z1, z2; as the residues sum to zero, the logarithms of |(p - 1)/p|
+ * combine into one.  Writes the energy and the sum of the absolute values
+ * of its real terms (their rounding bounds the error; the result cancels
+ * where they are large: poles near the real axis outside [0, 1], nearly
+ * equal zeros, nearly straight curves).  -1 where it does not apply: w
+ * not quadratic, a real zero (a cusp or an exactly straight piece), or a
+ * non-finite value. */
+static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_abs)
+{
+    phf_vec2 a, q, c, z[2];
+    phf_real aa, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog;
+    int i;
+    w_factor(w, &a, &q, &c);
+    aa = phf_v2_dot(a, a);
+    qq = phf_v2_dot(q, q);
+    if (!(aa > PHF_R(0.0)) || !(qq > PHF_R(0.0))) return -1;
+    /* the zeros as in w_zeros: q / a and c / q */
+    z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), PHF_R(1.0) / aa);
+    z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
+    for (i = 0; i < 2; ++i) {
+        phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
+        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr;
+        if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
+        A = cx_inv(phf_v2_sub(p, o));
+        v = cx_inv(phf_v2(p.x - o.x, p.y + o.y));
+        u = phf_v2(PHF_R(0.0), PHF_R(-0.5) / p.y);
+        uv = phf_cx_mul(u, v);
+        k = phf_v2_scale(phf_cx_mul(A, uv), PHF_R(1.0) / aa);
+        s = phf_v2_add(u, v);
+        c2 = phf_cx_mul(phf_v2_sub(A, phf_v2_scale(s, PHF_R(3.0))), k);      /* -c2 */
+        c1 = phf_v2_add(phf_v2_scale(phf_cx_mul(A, A), PHF_R(2.0)), phf_cx_mul(A, s));
+        c1 = phf_v2_sub(c1, phf_v2_scale(phf_v2_add(phf_cx_mul(u, u), phf_cx_mul(v, v)), PHF_R(6.0)));
+        c1 = phf_cx_mul(phf_v2_sub(c1, phf_v2_scale(uv, PHF_R(7.0))), k);
+        r = cx_inv(phf_cx_mul(p, phf_v2(PHF_R(1.0) - p.x, -p.y)));
+        rs = phf_cx_mul(phf_v2(PHF_R(2.0) * p.x - PHF_R(1.0), PHF_R(2.0) * p.y), r);
+        t3 = PHF_R(0.5) * phf_cx_mul(k, phf_cx_mul(r, rs)).x;                /* -c3/2 = k/2 */
+        t2 = phf_cx_mul(c2, r).x;
+        pq = phf_cx_mul(phf_v2(p.x - PHF_R(1.0), p.y), phf_v2(p.x, -p.y)); /* (p - 1) conj p */
+        th = phf_atan2(pq.y, pq.x);
+        total += t3 + t2 - c1.y * th;
+        /* The rounding of each term is relative to the moduli of the
+         * complex numbers it is made of, not to its real part (a large
+         * product may have a small real part): |.|_1 bounds of those. */
+        nA = cx_n1(A); ns = cx_n1(s); nu = cx_n1(u); nv = cx_n1(v); nk = cx_n1(k); nr = cx_n1(r);
+        c1n[i] = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
+        sa += nk * nr * (PHF_R(0.5) * cx_n1(rs) + nA + PHF_R(3.0) * ns) + c1n[i] * phf_fabs(th);
+        re_c1[i] = c1.x;
+        lq[i] = phf_v2_dot(pq, pq) / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
+    }
+    /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
+    lg = ph_log(lq[0] / lq[1]);
+    tlog = PHF_R(0.5) * (re_c1[0] - re_c1[1]) * lg;
+    sa += PHF_R(0.25) * (c1n[0] + c1n[1]) * phf_fabs(lg);
+    *energy = PHF_R(2.0) * total + tlog;
+    /* The zeros themselves carry rounding errors of a few ulp of |z| + 1
+     * in their imaginary parts, to which a pole close to [0, 1] makes the
+     * energy (~ 1/|y|^5) sensitive: that term, with a factor to spare. */
+    sa = PHF_R(2.0) * sa;
+    for (i = 0; i < 2; ++i)
+        sa += PHF_R(64.0) * phf_fabs(*energy) * (PHF_R(1.0) + cx_n1(z[i])) / phf_fabs(z[i].y);
+    *sum_abs = sa;
+    return phf_isfinite(*energy) && phf_isfinite(*sum_abs) ? 0 : -1;
+}
+
+/* The closed form's error bound per unit of the moduli sum: measured at
+ * most 0.38 of this bound over the 39 000 segments of the paper plans of
+ * poses 1 and 4; tests/test_ph.c checks it against the quadrature. */
+#define PH_CLOSED_ERR PHF_R(4.0 * 2.220446049250313e-16)
+/* The closed form is used only where its bound is within this relative
+ * accuracy (and within rtol); elsewhere the quadrature below. */
+#define PH_CLOSED_RTOL PHF_R(1e-9)
+
+phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err)
+{
+    phf_real e, sa;
+    if (!seg || !energy || !err) return PHF_E_NULL;
+    if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2])) return PHF_E_NONFINITE;
+    if (energy_closed(seg->w, &e, &sa) != 0) return PHF_E_DEGENERATE;
+    *energy = e;
+    *err = PH_CLOSED_ERR * sa;
+    return PHF_OK;
+}
+
+/* The closed form where its error bound is small enough, else the
+ * adaptive quadrature. */
+phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                                     phf_ph5_energy_scratch *scratch)
+{
+    phf_real e, sa, floor_e;
+    phf_status st;
+    if (!seg || !energy || !scratch) return PHF_E_NULL;
+    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
+    if ((st = seg_check(seg)) != PHF_OK) return st;
+    if (!(rtol >= PHF_R(1e-14) && rtol <= PHF_R(1e-2))) return PHF_E_BAD_ARG;
+    /* 1e-8 / length: the energy of a curvature 1e-4 / length held over the
+     * whole segment, negligible; it stops the refinement on straight lines
+     * whose energy is rounding noise. */
+    floor_e = seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0);
+    if (energy_closed(seg->w, &e, &sa) == 0 && e >= PHF_R(0.0)
+        && PH_CLOSED_ERR * sa <= phf_min(rtol, PH_CLOSED_RTOL) * (e + floor_e)) {
+        *energy = e;
+        if (err) *err = PH_CLOSED_ERR * sa;
+        return PHF_OK;
+    }
+    return phf_ph5_bending_energy_quad_ws(seg, rtol, energy, err, scratch);
 }
 
 /* ---- Certified maximum curvature ----------------------------------------- */

@@ -8,6 +8,7 @@
  * geometry has them (straight lines, a planted curvature peak). */
 #include "check_util.h"
 #include "phf/phf_ph.h"
+#include "../src/phf_internal_ph.h"   /* the closed form and the quadrature apart */
 
 /* ---- The test's own Bezier arithmetic ------------------------------------ */
 
@@ -771,6 +772,76 @@ START_TEST(bending_energy_of_a_sharp_peak_is_exact)
 }
 END_TEST
 
+/* The closed form against the adaptive quadrature at rtol 1e-12, on random
+ * segments of six kinds: zeros anywhere near [0, 1], nearly equal zeros,
+ * one zero far away (|a| tiny), a zero very close to [0, 1] (a sharp
+ * peak), nearly straight curves (z2 near conj z1), and zeros near the real
+ * axis outside [0, 1] (the planner's usual case).  Its error bound is
+ * truthful wherever it is below 1e-6 relative; where the public function takes it
+ * (bound <= 1e-9 (E + 1e-8 / length)) it is within 1e-9 of the quadrature
+ * (measured worst 1.5e-10 on the planner's segments);
+ * and it is taken on most of the well-conditioned kinds. */
+START_TEST(bending_energy_closed_form_matches_the_quadrature)
+{
+    static phf_ph5_energy_scratch sc;
+    phf_rng r;
+    int n, kind, used[6] = { 0 }, tried[6] = { 0 };
+    double worst = 0.0;
+    phf_rng_seed(&r, 4242u, 7u);
+    for (n = 0; n < 6000; ++n) {
+        double mod = exp(test_uniform(&r, -2.0, 2.0)), ph = test_uniform(&r, -PHF_PI, PHF_PI);
+        phf_vec2 A = phf_v2(mod * cos(ph), mod * sin(ph)), z1, z2;
+        double sg = test_uniform(&r, 0.0, 1.0) < 0.5 ? -1.0 : 1.0, d;
+        phf_ph5 seg;
+        double ec, er, eq, eqe, e, ee, fl;
+        phf_status st;
+        kind = n % 6;
+        z1 = phf_v2(test_uniform(&r, -1.0, 2.0), sg * test_uniform(&r, 0.05, 1.5));
+        switch (kind) {
+        case 0: z2 = phf_v2(test_uniform(&r, -1.0, 2.0), test_uniform(&r, -1.5, 1.5)); break;
+        case 1: d = pow(10.0, test_uniform(&r, -6.0, -1.0));
+                z2 = phf_v2(z1.x + d * cos(ph), z1.y + d * sin(ph)); break;
+        case 2: d = pow(10.0, test_uniform(&r, 2.0, 6.0));
+                z2 = phf_v2(d * cos(ph), d * sin(ph));
+                A = phf_v2(A.x / d, A.y / d); break;
+        case 3: z1 = phf_v2(test_uniform(&r, 0.0, 1.0), sg * pow(10.0, test_uniform(&r, -6.0, -2.0)));
+                z2 = phf_v2(test_uniform(&r, -1.0, 2.0), test_uniform(&r, -1.5, 1.5)); break;
+        case 4: d = pow(10.0, test_uniform(&r, -7.0, -1.0));
+                z2 = phf_v2(z1.x + d * cos(ph), -z1.y + d * sin(ph)); break;
+        default: z1 = phf_v2(test_uniform(&r, 1.02, 1.5), sg * pow(10.0, test_uniform(&r, -3.0, -1.0)));
+                z2 = phf_v2(test_uniform(&r, -0.5, -0.02), -sg * pow(10.0, test_uniform(&r, -3.0, -1.0))); break;
+        }
+        seg = from_zeros(A, z1, z2);
+        fl = 1e-8 / seg.length;
+        if (phf_ph5_bending_energy_quad_ws(&seg, 1e-12, &eq, &eqe, &sc) != PHF_OK) continue;
+        /* the public function honours a loose rtol and its estimate, by either method */
+        ck_assert_ok(phf_ph5_bending_energy(&seg, 1e-5, &e, &ee));
+        ck_assert(ee <= 1e-5 * (e + fl));
+        ck_assert_msg(fabs(e - eq) <= ee + 1e-10 * (eq + fl), "kind %d: %.17g vs %.17g (est %g)", kind, e, eq, ee);
+        ++tried[kind];
+        st = phf_ph5_bending_energy_closed(&seg, &ec, &er);
+        if (st != PHF_OK) { ck_assert_status(st, PHF_E_DEGENERATE); continue; }
+        /* truthful where it could matter (a bound below 1e-6 relative; in
+         * heavier cancellation the zeros' own rounding can exceed it, and
+         * the quadrature is taken there anyway) */
+        if (er <= 1e-6 * (ec + fl))
+            ck_assert_msg(fabs(ec - eq) <= er + eqe + 1e-13 * (eq + fl),
+                          "kind %d: closed %.17g quad %.17g bound %g", kind, ec, eq, er);
+        if (er <= 1e-9 * (ec + fl)) {
+            double rel = fabs(ec - eq) / (eq + fl);
+            ++used[kind];
+            if (rel > worst) worst = rel;
+            ck_assert_msg(rel <= 1e-9, "kind %d: relative error %g", kind, rel);
+        }
+    }
+    /* well-conditioned kinds mostly take the closed form */
+    ck_assert_int_ge(used[0], tried[0] * 7 / 10);
+    ck_assert_int_ge(used[2], tried[2] / 2);
+    ck_assert_int_ge(used[3], tried[3] / 2);
+    ck_assert(worst <= 1e-9);
+}
+END_TEST
+
 START_TEST(split_halves_reproduce_the_curve)
 {
     phf_rng r;
@@ -944,6 +1015,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, certified_max_curvature_bounds_dense_sampling);
     tcase_add_test(tc, certified_bound_catches_a_sharp_peak_between_samples);
     tcase_add_test(tc, bending_energy_of_a_sharp_peak_is_exact);
+    tcase_add_test(tc, bending_energy_closed_form_matches_the_quadrature);
     tcase_add_test(tc, split_halves_reproduce_the_curve);
     tcase_add_test(tc, eval_at_length_samples_by_arc_length);
     tcase_add_test(tc, bad_inputs_give_statuses);

@@ -182,7 +182,18 @@ PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
 
 /* Bending energy integral kappa^2 ds = 4 integral N^2 / sigma^3 dt, 1/km.
- * The integrand's poles are the complex zeros x + i y of w (where sharp
+ * First in closed form: with w = a (t - z1)(t - z2) the density is a
+ * rational function with triple poles at z1, z2 and their conjugates;
+ * its partial fractions (coefficients in the reciprocal distances of the
+ * zeros only) integrate to rational terms, two atan2 and one logarithm.
+ * Its error bound (4 ulp of the sum of the moduli its terms are made of,
+ * plus the sensitivity to the zeros' rounding) is used as *err, and the
+ * closed form is returned when that bound is <= min(rtol, 1e-9) (E +
+ * 1e-8 / length) (measured error at most 1.5e-10 relative on the paper
+ * plans' segments).  Where it cancels (zeros near the real axis outside
+ * [0, 1], nearly equal zeros, nearly straight curves), or does not apply
+ * (w linear, a real zero), the adaptive quadrature:
+ * the integrand's poles are the complex zeros x + i y of w (where sharp
  * curvature peaks sit), known in closed form; [0, 1] is first cut into
  * panels graded geometrically (ratio 3) towards each x, the finest of
  * width ~y (y clamped to >= 1e-6), so that no pole lies inside the
@@ -193,8 +204,9 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * (rtol in [1e-14, 1e-2]; the floor is the energy of a curvature
  * 1e-4 / length over the whole segment, it ends the work on straight
  * lines).  The returned value is the K15 sum, whose error is normally far
- * below that estimate (tested: against adaptive Simpson to 1e-9 and
- * against the closed form of a planted peak of width 1e-4 to 1e-9).
+ * below that estimate (tested: against adaptive Simpson to 1e-9, against
+ * the closed form of a planted peak of width 1e-4 to 1e-9, and the two
+ * methods against each other on 6000 random segments of awkward kinds).
  * *err (may be NULL) receives the estimate, 1/km.  PHF_E_NO_CONVERGENCE
  * (with the best estimate in *energy and *err) if 128 panels did not
  * reach the tolerance (only near a cusp); PHF_E_DEGENERATE if sigma
