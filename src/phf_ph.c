@@ -864,8 +864,8 @@ static phf_vec2 cx_inv(phf_vec2 z)
  * of its real terms (their rounding bounds the error; the result cancels
  * where they are large: poles near the real axis outside [0, 1], nearly
  * equal zeros, nearly straight curves).  -1 where it does not apply: w
- * not quadratic, a real zero (a cusp or an exactly straight piece), or a
- * non-finite value. */
+ * not quadratic, a real zero (a cusp or an exactly straight piece) or one
+ * much nearer the real axis than [0, 1] (below), or a non-finite value. */
 static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_abs)
 {
     phf_vec2 a, q, c, z[2];
@@ -878,6 +878,14 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
     /* the zeros as in w_zeros: q / a and c / q */
     z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), PHF_R(1.0) / aa);
     z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
+    /* A zero much nearer the real axis than [0, 1] (|y| < 0.01 (|y| +
+     * dist(x, [0, 1]))): the terms then cancel beyond what the bound
+     * accepts (paper pose 4: 4121 of 4127 such segments refused), so the
+     * quadrature is taken at once. */
+    for (i = 0; i < 2; ++i) {
+        phf_real y = phf_fabs(z[i].y), dx = phf_max(phf_max(-z[i].x, z[i].x - PHF_R(1.0)), PHF_R(0.0));
+        if (!(y >= PHF_R(0.01) * (y + dx))) return -1;
+    }
     for (i = 0; i < 2; ++i) {
         phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
         phf_real t3, t2, th, nA, ns, nu, nv, nk, nr;
@@ -928,8 +936,11 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
  * poses 1 and 4; tests/test_ph.c checks it against the quadrature. */
 #define PH_CLOSED_ERR PHF_R(4.0 * 2.220446049250313e-16)
 /* The closed form is used only where its bound is within this relative
- * accuracy (and within rtol); elsewhere the quadrature below. */
-#define PH_CLOSED_RTOL PHF_R(1e-9)
+ * accuracy (and within rtol); elsewhere the quadrature below.  1e-7: the
+ * bound is truthful below 1e-6 (tests/test_ph.c), and 1e-9 sent 5 % more
+ * of paper pose 1's segments to the quadrature for no gain at the
+ * planner's rtol 1e-5. */
+#define PH_CLOSED_RTOL PHF_R(1e-7)
 
 phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err)
 {

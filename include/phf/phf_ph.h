@@ -188,11 +188,12 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * zeros only) integrate to rational terms, two atan2 and one logarithm.
  * Its error bound (4 ulp of the sum of the moduli its terms are made of,
  * plus the sensitivity to the zeros' rounding) is used as *err, and the
- * closed form is returned when that bound is <= min(rtol, 1e-9) (E +
- * 1e-8 / length) (measured error at most 1.5e-10 relative on the paper
- * plans' segments).  Where it cancels (zeros near the real axis outside
- * [0, 1], nearly equal zeros, nearly straight curves), or does not apply
- * (w linear, a real zero), the adaptive quadrature:
+ * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
+ * 1e-8 / length) (measured error at most 1.1e-8 relative over 6000
+ * random awkward segments, tests/test_ph.c).  Where it cancels (a zero
+ * much nearer the real axis than [0, 1], nearly equal zeros, nearly
+ * straight curves), or does not apply (w linear, a real zero), the
+ * adaptive quadrature:
  * the integrand's poles are the complex zeros x + i y of w (where sharp
  * curvature peaks sit), known in closed form; [0, 1] is first cut into
  * panels graded geometrically (ratio 3) towards each x, the finest of
