@@ -391,20 +391,25 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
 
 /* A lower bound of the measure over the convex hull of p[0..n-1].
  * Area: the slack is concave, so its minimum over the hull is at a control
- * point.  Rectangle: the larger of the bounding box's bound
- * (box_rect_sdist_lower) and the separation along n = (c - q)/|c - q|, c the
- * centroid and q its nearest point of the rectangle: n is in the normal
- * cone at q, so the line n.(x - q) = 0 supports the rectangle, and every
- * point y has signed distance >= n.(y - q) (outside: the distance to the
- * rectangle is at least that to the line; inside: the depth is at most
- * that below the line); so min_i n.(p_i - q) bounds it over the hull.
- * The cheap box bound comes first: when it already reaches `enough` (the
- * caller's threshold) it is returned alone, since the separation could
- * only raise it and the caller needs no more.  The separation is at most
- * the centroid's distance len (its mean over the control points is n.(c -
- * q) = len), so when len < `useless` it is not computed either: a caller
- * whose decisions ignore any bound below `useless` passes it (others pass
- * -PHF_GEOM_FAR). */
+ * point.  Rectangle: for any unit vector u, every point y has signed
+ * distance >= u.y - h(u), h(u) = max over the rectangle of u.x (the line
+ * u.x = h(u) supports the rectangle: outside, the distance to the
+ * rectangle is at least that to the line; inside, the depth is at most
+ * that below the line), so min_i u.p_i - h(u) bounds it over the hull.
+ * The bound is the largest of: the bounding box's (box_rect_sdist_lower:
+ * the axes), the separation along either normal of the chord p_0 p_{n-1}
+ * (the fat line: a piece of a gentle curve hugs its chord, and on the
+ * planner's pieces that pass a rectangle's side or corner this one settles
+ * 2-5 times more of them than the others do), and the separation along
+ * u = (c - q)/|c - q|, c the centroid and q its nearest point of the
+ * rectangle (then h(u) = u.q; it helps where the rectangle lies beyond an
+ * end of the chord).  Each comes only when the previous ones are below
+ * `enough` (the caller's threshold: it needs no more).  The centroid's
+ * separation is at most its distance len (its mean over the control
+ * points is u.(c - q) = len), so when len < `useless` it is not computed
+ * either: a caller whose decisions ignore any bound below `useless` passes
+ * it (others pass -PHF_GEOM_FAR).  Rounding (a few ulps of the largest
+ * coordinate, |u| = 1 to an ulp) is far inside the callers' allowance. */
 static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
                               phf_real useless)
 {
@@ -419,6 +424,26 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
     b = points_box(p, n);
     lb = box_rect_sdist_lower(&b, box);
     if (lb >= enough) return lb;
+    vx = p[0].y - p[n - 1].y;
+    vy = p[n - 1].x - p[0].x;
+    len = phf_sqrt(vx * vx + vy * vy);
+    if (len > PHF_R(0.0)) {
+        /* u = +-(vx, vy) / len: the hull's extent along u against the
+         * rectangle's, on both sides */
+        phf_real lo, hi, s;
+        vx /= len; vy /= len;
+        lo = hi = p[0].x * vx + p[0].y * vy;
+        for (i = 1; i < n; ++i) {
+            s = p[i].x * vx + p[i].y * vy;
+            lo = phf_min(lo, s);
+            hi = phf_max(hi, s);
+        }
+        s = lo - (phf_max(vx * box->xmin, vx * box->xmax) + phf_max(vy * box->ymin, vy * box->ymax));
+        lb = phf_max(lb, s);
+        s = (phf_min(vx * box->xmin, vx * box->xmax) + phf_min(vy * box->ymin, vy * box->ymax)) - hi;
+        lb = phf_max(lb, s);
+        if (lb >= enough) return lb;
+    }
     for (i = 0; i < n; ++i) { cx += p[i].x; cy += p[i].y; }
     cx /= (phf_real)n; cy /= (phf_real)n;
     vx = cx - phf_clamp(cx, box->xmin, box->xmax);

@@ -416,6 +416,30 @@ START_TEST(grazing_curves)
         ck_assert_ok(phf_bezier_clearance(&m, d, 4, 0.5, PHF_GEOM_MAX_DEPTH, &c));
         ck_assert_int_eq(c.verdict, PHF_VERDICT_CLEAR);
     }
+    /* The fat line: a straight quintic passing the corner diagonally, off
+     * centre (its centroid's nearest point of the rectangle lies on the top
+     * side, and its box overlaps the rectangle's), is settled by its
+     * chord's normal alone, at depth 0 in one piece, when it keeps 1e-3
+     * beyond r; 1e-3 inside r it is never clear, and violated when searched. */
+    for (k = 0; k < 2; ++k) {
+        double s = (0.5 + (k == 0 ? 1e-3 : -1e-3)) / sqrt(2.0);
+        phf_vec2 d[6];
+        for (i = 0; i < 6; ++i) {
+            double u = -3.0 + 4.0 * i / 5.0;
+            d[i] = phf_v2(0.5 + s + u, 2.0 + s - u);
+        }
+        ck_assert_ok(phf_bezier_clearance(&m, d, 6, 0.5, 0, &c));
+        if (k == 0) {
+            ck_assert_int_eq(c.verdict, PHF_VERDICT_CLEAR);
+            ck_assert_int_eq(c.pieces, 1);
+            ck_assert_int_eq(phf_bezier_surely_clear(&m, d, 6, 0.5, 0.0, 0), 1);
+        } else {
+            ck_assert_int_ne(c.verdict, PHF_VERDICT_CLEAR);
+            ck_assert_int_eq(phf_bezier_surely_clear(&m, d, 6, 0.5, 0.0, 0), 0);
+            ck_assert_ok(phf_bezier_clearance(&m, d, 6, 0.5, PHF_GEOM_MAX_DEPTH, &c));
+            ck_assert_int_eq(c.verdict, PHF_VERDICT_VIOLATED);
+        }
+    }
 }
 END_TEST
 
