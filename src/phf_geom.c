@@ -1066,31 +1066,47 @@ phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
  * curve_vs_rects decides it (box first, then the end points, then the
  * branch and bound), and the searches share one work budget in index
  * order, so that when no rectangle fails the run is the screen's own.
- * The frame stays small (the branch and bound below it is large). */
+ * The caller's region leaves out only rectangles that the box test would
+ * dismiss, and its in_area only the curves that curve_in_area passes at
+ * once: neither changes a verdict or the budget.  The frame stays small
+ * (the branch and bound below it is large). */
 phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                         phf_real margin, int max_depth, int n_chords, int *clear,
-                                         phf_violation *out)
+                                         phf_real margin, int max_depth, int n_chords, const phf_curve_region *reg,
+                                         int *clear, phf_violation *out)
 {
     unsigned cand[VIOL_WORDS];
     phf_curve_check cc;
     phf_real slack;
     aabb b;
-    int i, pieces = 0, area_on, any = 0;
+    const short *near = NULL;
+    int i, k, pieces = 0, area_on = 0, any = 0, n_near = 0;
     phf_status st;
     if (!clear || !out) return PHF_E_NULL;
     *clear = 0;
     if (!map) return PHF_E_NULL;
     if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
     if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH || n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES)
+    if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH || n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES ||
+        (reg && (reg->n_near < 0 || reg->n_near > map->n_rects)))
         return PHF_E_BAD_ARG;
-    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
-    area_on = cc.verdict != PHF_VERDICT_CLEAR;
+    b = points_box(ctrl, n_ctrl);
+    /* Control points inside the region: its list and area verdict hold. */
+    if (reg && !(b.x0 < reg->lo.x) && !(b.y0 < reg->lo.y) && !(b.x1 > reg->hi.x) && !(b.y1 > reg->hi.y)) {
+        near = reg->near;
+        n_near = reg->n_near;
+    } else {
+        reg = NULL;
+    }
+    if (!reg || !reg->in_area) {
+        curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
+        area_on = cc.verdict != PHF_VERDICT_CLEAR;
+    }
     memset(cand, 0, sizeof cand);
     slack = allowance(ctrl, n_ctrl, NULL, 0);
-    b = points_box(ctrl, n_ctrl);
-    for (i = 0; i < map->n_rects; ++i) {
-        const phf_rect *rc = &map->rect[i];
+    for (k = 0; k < (near ? n_near : map->n_rects); ++k) {
+        const phf_rect *rc;
+        i = near ? near[k] : k;
+        rc = &map->rect[i];
         if (box_dismisses(&b, rc, slack, r)) continue;
         if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r) &&
             rect_search_clear(ctrl, n_ctrl, rc, r, max_depth, rect_allowance(rc, slack), &pieces))

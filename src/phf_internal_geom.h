@@ -43,10 +43,25 @@ int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int
  * where it can add: runs of chords whose arc box (grown by the curve's
  * bend) is >= r from a rectangle and inside the area are skipped, so the
  * vertices and chords computed are those near a threat.  map must have
- * passed phf_threat_map_validate. */
+ * passed phf_threat_map_validate.
+ * reg (NULL: none) is a region the caller prepared for many curves: when
+ * the control points lie in its box, only its rectangles are considered
+ * and, if in_area, the area test is skipped.  It must leave out only
+ * rectangles farther from its box than the box test needs, and say
+ * in_area only when the box is inside the area with margin beyond the
+ * rounding allowance (phf_leg_screen_build_curves makes such regions);
+ * then the results are the same as with NULL, for less work. */
+typedef struct phf_curve_region {
+    phf_vec2 lo, hi;      /* the box, km */
+    const short *near;    /* the rectangles that may matter, ascending */
+    int n_near;
+    int in_area;          /* 1: the box lies inside the area with margin */
+} phf_curve_region;
+
 PHF_WARN_UNUSED phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
                                                          int n_ctrl, phf_real r, phf_real margin, int max_depth,
-                                                         int n_chords, int *clear, phf_violation *out);
+                                                         int n_chords, const phf_curve_region *reg, int *clear,
+                                                         phf_violation *out);
 
 /* phf_bezier_violation and phf_polyline_violation (same results) for a map
  * that passed phf_threat_map_validate; map must not be NULL. */

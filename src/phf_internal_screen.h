@@ -1,6 +1,7 @@
 /* phf_internal_screen.h -- threat screens for straight legs, shared by the
- * graph (phf_candidates.c, phf_graph_build.c) and stage 1 (phf_plan.c); not
- * part of the public API.
+ * graph (phf_candidates.c, phf_graph_build.c) and stage 1 (phf_plan.c), and
+ * the per-leg rectangle lists of stage 2's curves; not part of the public
+ * API.
  *
  * Every function here takes a map that its caller has already checked with
  * phf_threat_map_validate() (and finite points): they are called thousands
@@ -52,5 +53,20 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
  * margin contribute exactly 0 there and are skipped). */
 phf_real phf_leg_screen_radar(const phf_leg_screen *s, const phf_threat_map *map, const phf_vec2 *p,
                               phf_real d_min);
+
+/* Stage 2's regions (phf_curve_region, phf_internal_geom.h) for the curves
+ * of the legs of the polyline p[0..n-1] (n >= 2): leg k's box is the
+ * bounding box of the band that reaches `along` times the chord p[k] p[k+1]
+ * beyond either end and `across` times it to either side; its rectangles
+ * (s->rect[k], s->n_rect[k], ascending) are phf_screen_near_rects of that
+ * box at clearance r (each one left out is farther from the box than
+ * phf_geom's box test needs, for any clearance <= r), and s->in_area[k]
+ * says that the box lies inside the area with margin `margin` beyond a
+ * rounding allowance that covers phf_bezier_in_area's.  The box is only
+ * where the curves usually lie: phf_bezier_screened_violation uses the
+ * region only for a curve whose control points it holds.  The radar and
+ * stage-1 lists are emptied. */
+void phf_leg_screen_build_curves(phf_leg_screen *s, const phf_threat_map *map, const phf_vec2 *p, int n,
+                                 phf_real along, phf_real across, phf_real r, phf_real margin);
 
 #endif

@@ -41,6 +41,11 @@
  *    rectangle that the curve itself provably keeps r from; such a
  *    rectangle no longer adds a penalty the certified verdict would never
  *    confirm.  Likewise the area term is 0 when the curve is proved inside.
+ *    The rectangles that a box round each leg (about the band half a chord
+ *    wide on either side of it) keeps far, and the area test where that
+ *    box lies inside, are left out of the screen of every segment inside
+ *    the box: the box test would dismiss them anyway
+ *    (phf_leg_screen_build_curves).
  *  - Radar cost (Eq. 23) over the UAVs' own paths: trapezoid rule on the
  *    same N_p + 1 samples, each UAV's arc length ds_i = sqrt(Q) ds.
  */
@@ -378,6 +383,13 @@ static phf_status build_segments(phf_plan_scratch *x)
 /* The certified screen's depth: a shallow subdivision; undecided counts
  * as "look closer" (the graded violation is measured). */
 #define SCREEN_DEPTH 6
+/* Stage 2's leg regions (phf_leg_screen_build_curves): a band about the
+ * chord, SCREEN_ALONG chords beyond its ends and SCREEN_ACROSS to its
+ * sides.  On the paper poses a segment's control points stray up to 0.41
+ * chord to a side and never beyond the ends; a segment outside its box is
+ * screened against the whole map (the same results, more work). */
+#define SCREEN_ALONG PHF_R(0.1)
+#define SCREEN_ACROSS PHF_R(0.5)
 
 /* What segment k adds to the fitness: its bending energy (*energy) and
  * its violations and radar cost (*out, from zero). */
@@ -387,7 +399,8 @@ static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_samp
     const phf_ph5 *seg = &x->seg[k];
     phf_real r = x->sc->formation.safety_radius, err;
     phf_violation v;
-    int clear;
+    phf_curve_region reg;
+    int clear, leg = k / x->pieces;
     out->violation = PHF_R(0.0); out->violated = 0; out->radar = PHF_R(0.0);
     *energy = PHF_R(0.0);
     if (phf_ph5_bending_energy_ws(seg, ENERGY_RTOL, energy, &err, &x->energy) != PHF_OK) {
@@ -395,9 +408,15 @@ static void segment_terms(phf_plan_scratch *x, int k, phf_real *energy, phf_samp
     }
     /* The map was validated in phf_plan.  A certified clear segment adds
      * nothing; otherwise the graded violation of the threats the screen
-     * could not prove clear. */
-    if (phf_bezier_screened_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0), SCREEN_DEPTH,
-                                      x->np_seg, &clear, &v) != PHF_OK) {
+     * could not prove clear.  Inside its leg's box, only the rectangles
+     * near that box are screened (the same results: plan_stage2). */
+    reg.lo = x->screen.lo[leg];
+    reg.hi = x->screen.hi[leg];
+    reg.near = x->screen.rect[leg];
+    reg.n_near = x->screen.n_rect[leg];
+    reg.in_area = x->screen.in_area[leg];
+    if (phf_bezier_screened_violation(map, seg->p, 6, r + CLEARANCE_MARGIN, PHF_R(0.0), SCREEN_DEPTH, x->np_seg,
+                                      &reg, &clear, &v) != PHF_OK) {
         out->violated = 1; out->violation += PHF_R(1.0);
     } else if (!clear && (v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0))) {
         out->violated = 1;
@@ -740,6 +759,11 @@ static phf_status plan_stage2(phf_plan_workspace *ws, phf_plan_result *res)
     }
     for (j = 0; j < dim; ++j) guess[j] = phf_clamp(guess[j], ws->problem.lower[j], ws->problem.upper[j]);
     for (j = 0; j + 1 < x->n; ++j) x->memo[j].valid = 0;   /* stage 1 moved the waypoints */
+    /* Stage 1's screen is done with: per leg, the rectangles near a box
+     * round the (now fixed) waypoints and whether it is inside the area,
+     * at segment_terms' clearance and margin. */
+    phf_leg_screen_build_curves(&x->screen, &x->sc->map, x->p, x->n, SCREEN_ALONG, SCREEN_ACROSS,
+                                x->sc->formation.safety_radius + CLEARANCE_MARGIN, PHF_R(0.0));
     if ((st = run_stage(ws, 2, stage2_fitness, dim, guess, res)) != PHF_OK) return st;
     stage2_decode(x, ws->opt_result.x);
     (void)evaluate_path(x);          /* leaves the best path's segments and cost in x */

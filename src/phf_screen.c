@@ -267,3 +267,38 @@ phf_real phf_leg_screen_radar(const phf_leg_screen *s, const phf_threat_map *map
     }
     return sum;
 }
+
+void phf_leg_screen_build_curves(phf_leg_screen *s, const phf_threat_map *map, const phf_vec2 *p, int n,
+                                 phf_real along, phf_real across, phf_real r, phf_real margin)
+{
+    phf_rect area;
+    int j, k;
+    s->n = n;
+    s->r = r;
+    s->n_near = 0;
+    for (j = 0; j < map->n_radars; ++j) s->n_leg[j] = 0;
+    area.xmin = map->area[0]; area.ymin = map->area[1]; area.xmax = map->area[2]; area.ymax = map->area[3];
+    area.type = PHF_RECT_NO_FLY;
+    for (k = 0; k + 1 < n; ++k) {
+        /* The bounding box of the band: the chord's box grown by the
+         * band's reach along each axis. */
+        box2 b = box_of_2(p[k], p[k + 1]);
+        phf_real dx = phf_fabs(p[k + 1].x - p[k].x), dy = phf_fabs(p[k + 1].y - p[k].y);
+        phf_real gx = along * dx + across * dy, gy = along * dy + across * dx;
+        b.x0 -= gx; b.y0 -= gy; b.x1 += gx; b.y1 += gy;
+        s->lo[k] = phf_v2(b.x0, b.y0);
+        s->hi[k] = phf_v2(b.x1, b.y1);
+        /* rect_far keeps the allowance of the box and the rectangle
+         * (1e-9 relative) beyond rs: far above phf_geom.c's (1e-12), so a
+         * rectangle left out is one its box test dismisses for any box of
+         * control points inside this one. */
+        s->n_rect[k] = phf_screen_near_rects(map, s->lo[k], s->hi[k], r, s->rect[k]);
+        /* The area slack is concave and its operations monotone: every
+         * point of the box has at least the slack of the box's sides, and
+         * this allowance (the area's coordinates included) covers the one
+         * phf_bezier_in_area subtracts. */
+        s->in_area[k] = phf_min(phf_min(b.x0 - area.xmin, area.xmax - b.x1), phf_min(b.y0 - area.ymin, area.ymax - b.y1))
+                        >= margin + allowance(&b, &area);
+    }
+}
+

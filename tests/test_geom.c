@@ -4,6 +4,7 @@
 #include "check_util.h"
 #include "phf/phf_geom.h"
 #include "../src/phf_internal_geom.h"   /* the planner's screen and trusted-map variants */
+#include "../src/phf_internal_screen.h" /* stage 2's per-leg regions */
 
 /* Relative to the larger magnitude only (for values far below 1). */
 #define assert_relative(a, b, rtol) \
@@ -761,7 +762,7 @@ START_TEST(screened_violation_is_the_polyline_against_what_the_screen_could_not_
         double worst = 0.0, total = 0.0, area = 0.0, closest = 1e300, x, y;
         random_curve(&g, p, n);
         map_around_curve(&g, p, n, r, &m);
-        ck_assert_ok(phf_bezier_screened_violation(&m, p, n, r, margin, depth, nc, &clear, &v));
+        ck_assert_ok(phf_bezier_screened_violation(&m, p, n, r, margin, depth, nc, NULL, &clear, &v));
         ck_assert_int_eq(clear, phf_bezier_surely_clear(&m, p, n, r, margin, depth));
         for (k = 0; k <= nc; ++k) { bez(p, n, (double)k / nc, &x, &y, NULL, NULL); q[k] = phf_v2(x, y); }
         one = m;
@@ -815,19 +816,80 @@ START_TEST(screened_violation_is_the_polyline_against_what_the_screen_could_not_
         phf_violation v;
         int clear = 7;
         empty_map(&m);
-        ck_assert_status(phf_bezier_screened_violation(NULL, p, 2, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_NULL);
+        ck_assert_status(phf_bezier_screened_violation(NULL, p, 2, 0.1, 0.0, 6, 4, NULL, &clear, &v), PHF_E_NULL);
         ck_assert_int_eq(clear, 0);
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, NULL, &v), PHF_E_NULL);
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 1, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_BAD_ARG);
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, -0.1, 0.0, 6, 4, &clear, &v), PHF_E_BAD_ARG);
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 0, &clear, &v), PHF_E_BAD_ARG);
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, PHF_GEOM_MAX_DEPTH + 1, 4, &clear, &v),
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, NULL, NULL, &v), PHF_E_NULL);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 1, 0.1, 0.0, 6, 4, NULL, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, -0.1, 0.0, 6, 4, NULL, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 0, NULL, &clear, &v), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, PHF_GEOM_MAX_DEPTH + 1, 4, NULL, &clear, &v),
                          PHF_E_BAD_ARG);
-        ck_assert_ok(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, &clear, &v));
+        ck_assert_ok(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, NULL, &clear, &v));
         ck_assert_int_eq(clear, 1);
         p[1].x = NAN;
-        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, &clear, &v), PHF_E_NONFINITE);
+        ck_assert_status(phf_bezier_screened_violation(&m, p, 2, 0.1, 0.0, 6, 4, NULL, &clear, &v), PHF_E_NONFINITE);
     }
+}
+END_TEST
+
+/* Stage 2's per-leg regions (phf_leg_screen_build_curves) change nothing:
+ * for curves whose control points fill the leg's box (and some that stray
+ * out of it), on maps whose rectangles hug such a curve or lie near the
+ * box's edges, the screened violation with the region gives the bits it
+ * gives without, while the region's lists leave rectangles out and its
+ * area verdict skips the area test.  A list that dropped a rectangle the
+ * box test keeps, or an area verdict too bold, would show here. */
+START_TEST(leg_regions_change_no_screened_violation)
+{
+    static phf_leg_screen s;
+    phf_rng g;
+    phf_threat_map m;
+    int i, j, k, n_dropped = 0, n_in_area = 0, n_open = 0, n_out = 0;
+    phf_rng_seed(&g, 59u, 1u);
+    for (i = 0; i < 400; ++i) {
+        phf_vec2 leg[3], c[6];
+        double r = test_uniform(&g, 0.0, 1.0), margin = test_uniform(&g, -0.5, 0.5);
+        double along = test_uniform(&g, 0.0, 0.2), across = test_uniform(&g, 0.1, 0.6);
+        leg[0] = rpt(&g, -7, 7); leg[1] = rpt(&g, -7, 7); leg[2] = rpt(&g, -7, 7);
+        random_curve(&g, c, 6);
+        c[0] = leg[0]; c[5] = leg[1];
+        map_around_curve(&g, c, 6, r, &m);
+        phf_leg_screen_build_curves(&s, &m, leg, 3, along, across, r, margin);
+        /* Rectangles about r beyond the box's edges, where a list too
+         * short would drop one that a curve in the box comes near. */
+        for (j = 0; j < 2 && m.n_rects < PHF_MAX_OBSTACLES; ++j) {
+            double gap = r + test_uniform(&g, -0.05, 0.05), y = test_uniform(&g, s.lo[0].y, s.hi[0].y);
+            m.rect[m.n_rects++] = j == 0 ? rect(s.hi[0].x + gap, y - 0.5, s.hi[0].x + gap + 1.0, y + 0.5)
+                                         : rect(s.lo[0].x - gap - 1.0, y - 0.5, s.lo[0].x - gap, y + 0.5);
+        }
+        phf_leg_screen_build_curves(&s, &m, leg, 3, along, across, r, margin);
+        for (k = 0; k < 2; ++k) {
+            ck_assert(s.n_rect[k] >= 0 && s.n_rect[k] <= m.n_rects);
+            for (j = 1; j < s.n_rect[k]; ++j) ck_assert(s.rect[k][j - 1] < s.rect[k][j]);
+            n_dropped += s.n_rect[k] < m.n_rects;
+            n_in_area += s.in_area[k];
+        }
+        for (j = 0; j < 20; ++j) {
+            phf_curve_region reg;
+            phf_violation v, w;
+            int cv, cw, q, kk = j % 2;
+            reg.lo = s.lo[kk]; reg.hi = s.hi[kk];
+            reg.near = s.rect[kk]; reg.n_near = s.n_rect[kk]; reg.in_area = s.in_area[kk];
+            for (q = 0; q < 6; ++q)
+                c[q] = phf_v2(test_uniform(&g, reg.lo.x, reg.hi.x), test_uniform(&g, reg.lo.y, reg.hi.y));
+            if (j % 5 == 0) { c[0] = leg[kk]; c[5] = leg[kk + 1]; }      /* a curve of the leg */
+            if (j % 7 == 6) { c[3].x = reg.hi.x + 0.5; ++n_out; }        /* out of the box: no region */
+            ck_assert_ok(phf_bezier_screened_violation(&m, c, 6, r, margin, 6, 17, &reg, &cv, &v));
+            ck_assert_ok(phf_bezier_screened_violation(&m, c, 6, r, margin, 6, 17, NULL, &cw, &w));
+            ck_assert_int_eq(cv, cw);
+            same_violation(&v, &w);
+            n_open += !cw;
+        }
+    }
+    ck_assert_int_gt(n_dropped, 100);
+    ck_assert_int_gt(n_in_area, 100);
+    ck_assert_int_gt(n_open, 1000);
+    ck_assert_int_gt(n_out, 100);
 }
 END_TEST
 
@@ -1255,6 +1317,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, bezier_violation_is_the_inscribed_polyline_and_agrees_with_the_certificate);
     tcase_add_test(tc, screened_violation_is_the_polyline_against_what_the_screen_could_not_prove);
     tcase_add_test(tc, bezier_violation_skips_only_chords_that_cannot_add);
+    tcase_add_test(tc, leg_regions_change_no_screened_violation);
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);
     tcase_add_test(tc, radar_segment_special_cases);
     tcase_add_test(tc, radar_bezier_quadrature_matches_closed_form_on_straight_curves);

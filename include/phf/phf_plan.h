@@ -180,7 +180,10 @@ typedef struct phf_plan_result {
  * particle, inside the bounding box of its two waypoints' sliding
  * intervals; only the rectangles closer than the safety radius to that box
  * and the radars whose disc meets it can add to the leg's violation or
- * radar cost, so each evaluation tests only those (src/phf_screen.c). */
+ * radar cost, so each evaluation tests only those (src/phf_screen.c).
+ * Stage 2 rebuilds it (phf_leg_screen_build_curves): per leg, a box that
+ * holds the control points of nearly every segment of the leg, the
+ * rectangles near it and whether it lies inside the area. */
 typedef struct phf_leg_screen {
     int n;                                               /* vertices of the polyline */
     phf_real r;                                          /* clearance, km */
@@ -191,6 +194,8 @@ typedef struct phf_leg_screen {
     int n_leg[PHF_MAX_RADARS];                           /* per radar: legs its disc may reach */
     short leg[PHF_MAX_RADARS][PHF_MAX_WAYPOINTS - 1];
     phf_real worst[PHF_MAX_OBSTACLES];                   /* per evaluation, off the stack */
+    phf_vec2 lo[PHF_MAX_WAYPOINTS - 1], hi[PHF_MAX_WAYPOINTS - 1];   /* stage 2: leg k's box, km */
+    unsigned char in_area[PHF_MAX_WAYPOINTS - 1];        /* stage 2: that box inside the area */
 } phf_leg_screen;
 
 /* Stage 2's per-UAV limits as its samples and screens use them (internal,
