@@ -9,7 +9,8 @@
  * neighbours share their end sample).  A sample is evaluated
  *  - for the limits unless a certified coefficient screen proves every
  *    limit on the whole segment or on a piece holding the sample (its
- *    excess would be <= 0 and add nothing);
+ *    excess would be <= 0 and add nothing); a failing part's halves are
+ *    screened with coefficients split from the part's (de Casteljau);
  *  - for the radar cost unless a piece holding it is proven out of reach
  *    of every radar: the piece lies in the disc about the midpoint of its
  *    chord with radius half its arc length (an ellipse with the chord's
@@ -27,8 +28,9 @@
 #include "phf_internal_formation.h"
 #include "phf_internal_ph.h"
 
-/* Pieces per segment: a power of two, <= 32 (a bit mask). */
-#define SAMPLE_PIECES 8
+/* Pieces per segment: 2^SAMPLE_LEVELS, <= 32 (a bit mask). */
+#define SAMPLE_LEVELS 3
+#define SAMPLE_PIECES (1 << SAMPLE_LEVELS)
 
 /* Everything a sample is checked against. */
 typedef struct sample_ctx {
@@ -142,59 +144,94 @@ static int uavs_within(const sample_ctx *c, const phf_sample_limits *L, phf_real
     return 1;
 }
 
-/* The part of the curve over t in [t0, t1] (h = t1 - t0 > 0), given by the
- * preimage v restricted there (v(u) = w(t0 + h u)).  With sigma = |v|^2 and
- * n = Im(conj(v) v_u) = h N in Bernstein form (sigma_i, n_i as in
- * phf_ph5_from_preimage), kappa = 2 N / sigma^2 and
- * dkappa/ds = 2 (N_t sigma - 2 N sigma_t) / sigma^4 = 2 M / (h^2 sigma^4),
- * M = n_u sigma - 2 n sigma_u.  Bounds from coefficients: the cheap
- * |kappa| <= 2 max |n_i| / (h min sigma_i^2), and the tighter
- * max_i 2 |n_i^(8)| / (h S_i), S = sigma^2 and n^(8) = n raised to degree 8
- * (all S_i > 0), tried with `tight` where the cheap one fails the
- * curvature limit (trying it also for the rates costs more than it saves
- * on the paper poses); |dkappa/ds| <= 2 max |M_i| / (h^2 min sigma_i^4). */
-static phf_real tight_kappa_bound(const phf_real s[5], const phf_real n[3], phf_real h)
+/* The limit screen works on parts [a, b] of the segment, each given by the
+ * Bernstein coefficients over it of sigma = |w|^2 (degree 4),
+ * N = Im(conj(w) w_t) (2) and M = N_t sigma - 2 N sigma_t (5), all in the
+ * segment's own parameter t: then kappa = 2 N / sigma^2 and
+ * dkappa/ds = 2 M / sigma^4 with no power of the part's length, and a
+ * part's halves get their coefficients from the part's by one de Casteljau
+ * split (about a third of the work of restricting the preimage and forming
+ * the products again). */
+typedef struct part_coefs { phf_real s[5], n[3], m[6]; } part_coefs;
+
+/* The coefficients of the part [a, a + h] from the preimage restricted
+ * there (v(u) = w(a + h u), as w_restrict gives): with v, sigma is the
+ * same, Im(conj(v) v_u) = h N and the M formed from v is h^2 M. */
+static void part_from_preimage(const phf_vec2 v[3], phf_real h, part_coefs *q)
+{
+    phf_real dn[2], ds[4], ih = PHF_R(1.0) / h;
+    int i;
+    q->s[0] = phf_v2_dot(v[0], v[0]);
+    q->s[1] = phf_v2_dot(v[0], v[1]);
+    q->s[2] = (PHF_R(2.0) * phf_v2_dot(v[1], v[1]) + phf_v2_dot(v[0], v[2])) / PHF_R(3.0);
+    q->s[3] = phf_v2_dot(v[1], v[2]);
+    q->s[4] = phf_v2_dot(v[2], v[2]);
+    q->n[0] = PHF_R(2.0) * ih * phf_v2_cross(v[0], v[1]);
+    q->n[1] = ih * phf_v2_cross(v[0], v[2]);
+    q->n[2] = PHF_R(2.0) * ih * phf_v2_cross(v[1], v[2]);
+    /* M in t: N_t = N_u / h, sigma_t = sigma_u / h. */
+    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * ih * (q->n[i + 1] - q->n[i]);
+    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * ih * (q->s[i + 1] - q->s[i]);
+    for (i = 0; i < 6; ++i) q->m[i] = PHF_R(0.0);
+    BERN_MUL_ADD(dn, 1, q->s, 4, w14, PHF_R(1.0), q->m);
+    BERN_MUL_ADD(q->n, 2, ds, 3, w23, PHF_R(-2.0), q->m);
+}
+
+/* De Casteljau at r: lo holds a degree-d polynomial's coefficients on
+ * entry, its part over [0, r] on return; hi gets the part over [r, 1]. */
+static void bern_split(phf_real *lo, phf_real *hi, int d, phf_real r)
+{
+    int i, k;
+    hi[d] = lo[d];
+    for (k = 1; k <= d; ++k) {
+        for (i = d; i >= k; --i) lo[i] = lo[i - 1] + r * (lo[i] - lo[i - 1]);
+        hi[d - k] = lo[d];
+    }
+}
+
+/* The part *p cut at r (relative) into *lo and *hi (hi may be p; lo not). */
+static void part_split(const part_coefs *p, phf_real r, part_coefs *lo, part_coefs *hi)
+{
+    *lo = *p;
+    bern_split(lo->s, hi->s, 4, r);
+    bern_split(lo->n, hi->n, 2, r);
+    bern_split(lo->m, hi->m, 5, r);
+}
+
+/* Bounds from the coefficients: the cheap |kappa| <= 2 max |N_i| /
+ * min sigma_i^2, and the tighter max_i 2 |N_i^(8)| / S_i, S = sigma^2 and
+ * N^(8) = N raised to degree 8 (all S_i > 0), tried with `tight` where the
+ * cheap one fails the curvature limit (trying it also for the rates costs
+ * more than it saves on the paper poses); |dkappa/ds| <= 2 max |M_i| /
+ * min sigma_i^4. */
+static phf_real tight_kappa_bound(const part_coefs *q)
 {
     static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
     phf_real s2[9] = { 0 }, n8[9] = { 0 };
     int i, worst = 0;
-    BERN_MUL_ADD(s, 4, s, 4, w44, PHF_R(1.0), s2);
-    BERN_MUL_ADD(n, 2, one6, 6, w26, PHF_R(1.0), n8);
+    BERN_MUL_ADD(q->s, 4, q->s, 4, w44, PHF_R(1.0), s2);
+    BERN_MUL_ADD(q->n, 2, one6, 6, w26, PHF_R(1.0), n8);
     for (i = 0; i <= 8; ++i) {
         if (!(s2[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
         /* the largest |n8_i| / s2_i, compared without dividing */
         if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
     }
-    return PHF_R(2.0) * phf_fabs(n8[worst]) / (h * s2[worst]);
+    return PHF_R(2.0) * phf_fabs(n8[worst]) / s2[worst];
 }
 
-static int piece_within_limits(const sample_ctx *c, const phf_sample_limits *L, const phf_vec2 v[3], phf_real h,
-                               int tight)
+static int part_within_limits(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int tight)
 {
-    phf_real s[5], n[3], dn[2], ds[4], m[6] = { 0 };
-    phf_real smin, k, kp;
+    phf_real smin = q->s[0], inv, k, kp;
     int i;
-    s[0] = phf_v2_dot(v[0], v[0]);
-    s[1] = phf_v2_dot(v[0], v[1]);
-    s[2] = (PHF_R(2.0) * phf_v2_dot(v[1], v[1]) + phf_v2_dot(v[0], v[2])) / PHF_R(3.0);
-    s[3] = phf_v2_dot(v[1], v[2]);
-    s[4] = phf_v2_dot(v[2], v[2]);
-    n[0] = PHF_R(2.0) * phf_v2_cross(v[0], v[1]);
-    n[1] = phf_v2_cross(v[0], v[2]);
-    n[2] = PHF_R(2.0) * phf_v2_cross(v[1], v[2]);
-    smin = s[0];
-    for (i = 1; i < 5; ++i) smin = phf_min(smin, s[i]);
+    for (i = 1; i < 5; ++i) smin = phf_min(smin, q->s[i]);
     if (!(smin > PHF_R(0.0))) return 0;
-    k = PHF_R(2.0) * max_abs(n, 3) / (h * smin * smin);
+    inv = PHF_R(1.0) / (smin * smin);   /* one division serves both bounds */
+    k = PHF_R(2.0) * max_abs(q->n, 3) * inv;
     /* Over the curvature limit (with the tighter bound too when `tight`):
      * no need for kp. */
-    if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(s, n, h))) <= L->kappa_lim)))
+    if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(q))) <= L->kappa_lim)))
         return 0;
-    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * (n[i + 1] - n[i]);
-    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * (s[i + 1] - s[i]);
-    BERN_MUL_ADD(dn, 1, s, 4, w14, PHF_R(1.0), m);
-    BERN_MUL_ADD(n, 2, ds, 3, w23, PHF_R(-2.0), m);
-    kp = PHF_R(2.0) * max_abs(m, 6) / (h * h * smin * smin * smin * smin);
+    kp = PHF_R(2.0) * max_abs(q->m, 6) * inv * inv;
     return uavs_within(c, L, k, kp);
 }
 
@@ -225,28 +262,42 @@ static void piece_samples(int p, int n_pieces, int np, int *j0, int *j1)
 
 /* Bit p set: piece p needs its limits sampled.  The screen runs on the
  * whole segment, then on the halves of every part that failed, down to
- * the pieces (SAMPLE_PIECES = 2^k, each part a run of whole pieces). */
+ * the pieces (SAMPLE_PIECES = 2^k, each part a run of whole pieces),
+ * depth first: the stack holds at most one part per level besides the
+ * current one. */
 static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
 {
+    struct { part_coefs q; int first, width; } st[SAMPLE_LEVELS + 1];
     unsigned mask;
-    int width, np = c->x->np_seg;
+    int top = 1, np = c->x->np_seg;
+    part_from_preimage(c->seg->w, PHF_R(1.0), &st[0].q);
     /* The whole segment with both curvature bounds first: it settles most segments. */
-    if (piece_within_limits(c, c->L, c->seg->w, PHF_R(1.0), 1)) return 0u;
+    if (part_within_limits(c, c->L, &st[0].q, 1)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
-    for (width = n_pieces / 2; width >= 1; width /= 2) {
-        int first;
-        for (first = 0; first < n_pieces; first += width) {
-            unsigned part = ((1u << width) - 1u) << first;
-            phf_vec2 v[3];
-            phf_real t0, t1;
-            int j0, j1, unused;
-            if ((mask & part) != part) continue;   /* an ancestor passed */
-            piece_samples(first, n_pieces, np, &j0, &unused);
-            piece_samples(first + width - 1, n_pieces, np, &unused, &j1);
-            t0 = (phf_real)j0 / (phf_real)np;
-            t1 = (phf_real)j1 / (phf_real)np;
-            w_restrict(c->seg->w, t0, t1, v);
-            if (piece_within_limits(c, c->L, v, t1 - t0, 0)) mask &= ~part;
+    st[0].first = 0;
+    st[0].width = n_pieces;
+    while (top > 0) {
+        int first, half, j0, jm, j1, unused, lo_in, hi_in;
+        --top;
+        first = st[top].first;
+        half = st[top].width / 2;
+        if (half == 0) continue;   /* a piece that failed: sampled */
+        piece_samples(first, n_pieces, np, &j0, &unused);
+        piece_samples(first + half, n_pieces, np, &jm, &unused);
+        piece_samples(first + 2 * half - 1, n_pieces, np, &unused, &j1);
+        /* lower half on top (st[top + 1]), upper half in the parent's place */
+        part_split(&st[top].q, (phf_real)(jm - j0) / (phf_real)(j1 - j0), &st[top + 1].q, &st[top].q);
+        st[top].first = first + half;
+        st[top + 1].first = first;
+        st[top].width = st[top + 1].width = half;
+        lo_in = part_within_limits(c, c->L, &st[top + 1].q, 0);
+        hi_in = part_within_limits(c, c->L, &st[top].q, 0);
+        if (lo_in) mask &= ~(((1u << half) - 1u) << first);
+        if (hi_in) mask &= ~(((1u << half) - 1u) << (first + half));
+        if (!hi_in) ++top;                       /* keep the upper half */
+        if (!lo_in) {
+            if (hi_in) st[top] = st[top + 1];    /* the lower half in its place */
+            ++top;
         }
     }
     return mask;
@@ -475,22 +526,25 @@ static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits
 
 static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sample_sums *out)
 {
-    struct { phf_real a, b; int depth; } stack[REFINE_DEPTH + 1];
+    struct { part_coefs q; phf_real a, b; int depth; } st[REFINE_DEPTH + 1];
+    phf_vec2 v[3];
     int top = 1;
-    stack[0].a = t0; stack[0].b = t1; stack[0].depth = 0;
+    w_restrict(c->seg->w, t0, t1, v);
+    part_from_preimage(v, t1 - t0, &st[0].q);
+    st[0].a = t0; st[0].b = t1; st[0].depth = 0;
     while (top > 0) {
-        phf_vec2 v[3];
         phf_real a, b, m;
         int depth;
         --top;
-        a = stack[top].a; b = stack[top].b; depth = stack[top].depth;
-        w_restrict(c->seg->w, a, b, v);
-        if (piece_within_limits(c, &c->x->limits_between, v, b - a, 1)) continue;
+        a = st[top].a; b = st[top].b; depth = st[top].depth;
+        if (part_within_limits(c, &c->x->limits_between, &st[top].q, 1)) continue;
         m = PHF_R(0.5) * (a + b);
         if (sample_point(c, m, PHF_R(0.0), 1, 0, out)) return;
         if (depth == REFINE_DEPTH) continue;
-        stack[top].a = m; stack[top].b = b; stack[top].depth = depth + 1;
-        stack[top + 1].a = a; stack[top + 1].b = m; stack[top + 1].depth = depth + 1;
+        /* the lower half on top: searched first */
+        part_split(&st[top].q, PHF_R(0.5), &st[top + 1].q, &st[top].q);
+        st[top].a = m; st[top].b = b; st[top].depth = depth + 1;
+        st[top + 1].a = a; st[top + 1].b = m; st[top + 1].depth = depth + 1;
         top += 2;
     }
 }
