@@ -345,20 +345,21 @@ static int disc_in_reach(const sample_ctx *c, phf_vec2 m, phf_real e, phf_real r
 }
 
 /* c[k] = coefficient of t^k of the degree-5 Bernstein polynomial b:
- * C(5, k) sum_{i <= k} (-1)^(k - i) C(k, i) b_i.  The caller subtracts
- * b_0 first, so that the sums cancel no more than the differences do. */
+ * C(5, k) times its k-th forward difference at 0 (15 subtractions).  The
+ * caller subtracts b_0 first, so that they cancel no more than the
+ * curve's own differences do. */
 static void power5(const phf_real b[6], phf_real c[6])
 {
-    static const phf_real c5[6] = { 1, 5, 10, 10, 5, 1 };
-    static const phf_real ck[6][6] = {
-        { 1 }, { -1, 1 }, { 1, -2, 1 }, { -1, 3, -3, 1 }, { 1, -4, 6, -4, 1 }, { -1, 5, -10, 10, -5, 1 }
-    };
-    int k, i;
-    for (k = 0; k < 6; ++k) {
-        phf_real sum = PHF_R(0.0);
-        for (i = 0; i <= k; ++i) sum += ck[k][i] * b[i];
-        c[k] = c5[k] * sum;
-    }
+    phf_real a0 = b[1] - b[0], a1 = b[2] - b[1], a2 = b[3] - b[2], a3 = b[4] - b[3], a4 = b[5] - b[4];
+    phf_real e0 = a1 - a0, e1 = a2 - a1, e2 = a3 - a2, e3 = a4 - a3;
+    phf_real f0 = e1 - e0, f1 = e2 - e1, f2 = e3 - e2;
+    phf_real g0 = f1 - f0, g1 = f2 - f1;
+    c[0] = b[0];
+    c[1] = PHF_R(5.0) * a0;
+    c[2] = PHF_R(10.0) * e0;
+    c[3] = PHF_R(10.0) * f0;
+    c[4] = PHF_R(5.0) * g0;
+    c[5] = g1 - g0;
 }
 
 static phf_real horner5(const phf_real c[6], phf_real t)
