@@ -16,7 +16,7 @@ PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_rea
 
 /* The two methods behind it, for the tests.  The closed form (partial
  * fractions over the zeros of w, see src/phf_ph.c): *energy and *err, a
- * bound of its rounding error (4 ulp of the sum of its terms' moduli plus
+ * bound of its rounding error (16 ulp of the sum of its terms' moduli plus
  * the zeros' own rounding; truthful where it is below 1e-6 relative);
  * PHF_E_DEGENERATE where it does not apply (w not quadratic, a zero of w
  * on or much nearer the real axis than [0, 1], overflow).  The adaptive

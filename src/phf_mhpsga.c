@@ -145,7 +145,9 @@ static void crossover(run_ctx *c, int k, const phf_real *partner)
         /* lam cand + (1 - lam) partner, in the form that is exact where
          * the parents agree: a coordinate they share stays bit for bit, so
          * a crossover with an equal partner is the parent itself (not
-         * evaluated) and an unchanged waypoint keeps its segment's inputs. */
+         * evaluated) and an unchanged waypoint keeps its segment's inputs.
+         * (A coordinate -0.0 comes back +0.0: that child costs one
+         * evaluation, of the same fitness.) */
         phf_real v = cand[j] + (PHF_R(1.0) - lam) * (partner[j] - cand[j]);
         cand[j] = phf_clamp(v, pb->lower[j], pb->upper[j]);
     }

@@ -761,6 +761,22 @@ phf_status phf_ph5_bending_energy(const phf_ph5 *seg, phf_real rtol, phf_real *e
     return phf_ph5_bending_energy_ws(seg, rtol, energy, err, &scratch);
 }
 
+/* The energy functions' argument checks; *floor_e = 1e-8 / length: the
+ * energy of a curvature 1e-4 / length held over the whole segment,
+ * negligible, the absolute part of their tolerance (it stops the
+ * refinement on straight lines whose energy is rounding noise). */
+static phf_status energy_args(const phf_ph5 *seg, phf_real rtol, const phf_real *energy,
+                              const phf_ph5_energy_scratch *scratch, phf_real *floor_e)
+{
+    phf_status st;
+    if (!seg || !energy || !scratch) return PHF_E_NULL;
+    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
+    if ((st = seg_check(seg)) != PHF_OK) return st;
+    if (!(rtol >= PHF_R(1e-14) && rtol <= PHF_R(1e-2))) return PHF_E_BAD_ARG;
+    *floor_e = seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0);
+    return PHF_OK;
+}
+
 phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
                                           phf_ph5_energy_scratch *scratch)
 {
@@ -769,15 +785,8 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
     energy_poly ep;
     phf_status st;
     int n, nb, i;
-    if (!seg || !energy || !scratch) return PHF_E_NULL;
+    if ((st = energy_args(seg, rtol, energy, scratch, &floor_e)) != PHF_OK) return st;
     lo = scratch->lo; hi = scratch->hi; val = scratch->val; er = scratch->er;
-    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
-    if ((st = seg_check(seg)) != PHF_OK) return st;
-    if (!(rtol >= PHF_R(1e-14) && rtol <= PHF_R(1e-2))) return PHF_E_BAD_ARG;
-    /* 1e-8 / length: the energy of a curvature 1e-4 / length held over the
-     * whole segment, negligible; it stops the refinement on straight lines
-     * whose energy is rounding noise. */
-    floor_e = seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0);
     ep = energy_poly_of(seg->w);
     nb = graded_breaks(seg->w, scratch->bp);
     for (n = 0; n <= nb; ++n) {
@@ -931,10 +940,13 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
     return phf_isfinite(*energy) && phf_isfinite(*sum_abs) ? 0 : -1;
 }
 
-/* The closed form's error bound per unit of the moduli sum: measured at
- * most 0.38 of this bound over the 39 000 segments of the paper plans of
- * poses 1 and 4; tests/test_ph.c checks it against the quadrature. */
-#define PH_CLOSED_ERR PHF_R(4.0 * 2.220446049250313e-16)
+/* The closed form's error bound per unit of the moduli sum: 16 ulp.  4
+ * sufficed over the 39 000 segments of the paper plans of poses 1 and 4
+ * (the error at most 0.38 of it), but nearly linear preimages reached
+ * 1.43 times it (4 of 396 000 random ones, found in review); 16 leave a
+ * factor of 2.8 over the worst seen.  tests/test_ph.c checks it against
+ * the quadrature, those preimages included. */
+#define PH_CLOSED_ERR PHF_R(16.0 * 2.220446049250313e-16)
 /* The closed form is used only where its bound is within this relative
  * accuracy (and within rtol); elsewhere the quadrature below.  1e-7: the
  * bound is truthful below 1e-6 (tests/test_ph.c), and 1e-9 sent 5 % more
@@ -960,14 +972,7 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
 {
     phf_real e, sa, floor_e;
     phf_status st;
-    if (!seg || !energy || !scratch) return PHF_E_NULL;
-    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
-    if ((st = seg_check(seg)) != PHF_OK) return st;
-    if (!(rtol >= PHF_R(1e-14) && rtol <= PHF_R(1e-2))) return PHF_E_BAD_ARG;
-    /* 1e-8 / length: the energy of a curvature 1e-4 / length held over the
-     * whole segment, negligible; it stops the refinement on straight lines
-     * whose energy is rounding noise. */
-    floor_e = seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0);
+    if ((st = energy_args(seg, rtol, energy, scratch, &floor_e)) != PHF_OK) return st;
     if (energy_closed(seg->w, &e, &sa) == 0 && e >= PHF_R(0.0)
         && PH_CLOSED_ERR * sa <= phf_min(rtol, PH_CLOSED_RTOL) * (e + floor_e)) {
         *energy = e;

@@ -842,6 +842,35 @@ START_TEST(bending_energy_closed_form_matches_the_quadrature)
 }
 END_TEST
 
+/* Where the public function takes the closed form, its *err covers the
+ * error against the quadrature at rtol 1e-13, also for nearly linear
+ * preimages (w1 close to (w0 + w2) / 2: one zero far away), where its
+ * terms cancel most (a bound of 4 ulp of the moduli was exceeded by 1.4x
+ * on 4 of these 400 000). */
+START_TEST(bending_energy_closed_form_error_bound_is_truthful)
+{
+    static phf_ph5_energy_scratch sc;
+    phf_rng r;
+    long n, taken = 0;
+    phf_rng_seed(&r, 7u, 3u);
+    for (n = 0; n < 400000; ++n) {
+        double e = pow(10.0, test_uniform(&r, -12.0, -1.0)), eq, eqe, ep, epe, ec, er;
+        phf_vec2 w0 = phf_v2(test_uniform(&r, -1.0, 1.0), test_uniform(&r, -1.0, 1.0));
+        phf_vec2 w2 = phf_v2(test_uniform(&r, -1.0, 1.0), test_uniform(&r, -1.0, 1.0));
+        phf_vec2 w1 = phf_v2(0.5 * (w0.x + w2.x) + e * test_uniform(&r, -1.0, 1.0),
+                             0.5 * (w0.y + w2.y) + e * test_uniform(&r, -1.0, 1.0));
+        phf_ph5 seg;
+        if (phf_ph5_from_preimage(phf_v2(0.0, 0.0), w0, w1, w2, &seg) != PHF_OK) continue;
+        if (phf_ph5_bending_energy_quad_ws(&seg, 1e-13, &eq, &eqe, &sc) != PHF_OK) continue;
+        ck_assert_ok(phf_ph5_bending_energy(&seg, 1e-5, &ep, &epe));
+        if (phf_ph5_bending_energy_closed(&seg, &ec, &er) != PHF_OK || !(ep == ec)) continue;
+        ++taken;
+        ck_assert_msg(fabs(ep - eq) <= epe + eqe, "n %ld: closed %.17g quad %.17g, bound %g", n, ep, eq, epe);
+    }
+    ck_assert_int_gt(taken, 300000);
+}
+END_TEST
+
 START_TEST(split_halves_reproduce_the_curve)
 {
     phf_rng r;
@@ -1016,6 +1045,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, certified_bound_catches_a_sharp_peak_between_samples);
     tcase_add_test(tc, bending_energy_of_a_sharp_peak_is_exact);
     tcase_add_test(tc, bending_energy_closed_form_matches_the_quadrature);
+    tcase_add_test(tc, bending_energy_closed_form_error_bound_is_truthful);
     tcase_add_test(tc, split_halves_reproduce_the_curve);
     tcase_add_test(tc, eval_at_length_samples_by_arc_length);
     tcase_add_test(tc, bad_inputs_give_statuses);

@@ -186,11 +186,11 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * rational function with triple poles at z1, z2 and their conjugates;
  * its partial fractions (coefficients in the reciprocal distances of the
  * zeros only) integrate to rational terms, two atan2 and one logarithm.
- * Its error bound (4 ulp of the sum of the moduli its terms are made of,
+ * Its error bound (16 ulp of the sum of the moduli its terms are made of,
  * plus the sensitivity to the zeros' rounding) is used as *err, and the
  * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
- * 1e-8 / length) (measured error at most 1.1e-8 relative over 6000
- * random awkward segments, tests/test_ph.c).  Where it cancels (a zero
+ * 1e-8 / length) (measured error below 1e-7 relative wherever tested,
+ * at most 2.1e-8 on nearly straight segments, tests/test_ph.c).  Where it cancels (a zero
  * much nearer the real axis than [0, 1], nearly equal zeros, nearly
  * straight curves), or does not apply (w linear, a real zero), the
  * adaptive quadrature:
