@@ -10,6 +10,8 @@
  * + - * / and comparisons, so with -ffp-contract=off it gives the same bits
  * on every IEEE-754 double target.
  */
+#include <stdint.h>
+#include <string.h>
 #include "phf/phf_math.h"
 
 /* ---- Argument reduction ------------------------------------------------- */
@@ -191,6 +193,45 @@ static double atan2_d(double y, double x)
 phf_real phf_atan2(phf_real y, phf_real x)
 {
     return (phf_real)atan2_d((double)y, (double)x);
+}
+
+/* Natural logarithm, after fdlibm's e_log.c.  x = 2^k m with m in
+ * [sqrt(1/2), sqrt(2)] (k from the exponent bits; subnormals scaled by
+ * 2^54 first), f = m - 1 (exact), s = f / (2 + f): ln m = 2 atanh(s) =
+ * f - (f^2/2 - s (f^2/2 + R)), R = 2 (s^2/3 + s^4/5 + ...), whose series to
+ * s^22 is below 1e-19 of ln m (|s| <= 0.172), so the exact f carries the
+ * result and the correction's rounding stays below an ulp; k ln 2 with
+ * ln 2 in two parts.  Only + - * / on the significand: the same bits on
+ * every target. */
+static double log_d(double x)
+{
+    static const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+    uint64_t bits;
+    double m, f, s, z, r, hfsq, dk;
+    int k = 0, j;
+    if (isnan(x) || x < 0.0) return NAN;
+    if (!(x > 0.0)) return -HUGE_VAL;
+    if (isinf(x)) return x;
+    if (x < 2.2250738585072014e-308) { x *= 18014398509481984.0; k = -54; }   /* 2^54 */
+    memcpy(&bits, &x, sizeof bits);
+    k += (int)((bits >> 52) & 0x7ffu) - 1023;
+    bits = (bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull;         /* m in [1, 2) */
+    memcpy(&m, &bits, sizeof m);
+    if (m > 1.4142135623730951) { m *= 0.5; ++k; }
+    f = m - 1.0;
+    s = f / (2.0 + f);
+    z = s * s;
+    r = 2.0 / 23.0;
+    for (j = 21; j >= 3; j -= 2) r = r * z + 2.0 / (double)j;
+    r *= z;
+    hfsq = 0.5 * f * f;
+    dk = (double)k;
+    return dk * ln2_hi - ((hfsq - (s * (hfsq + r) + dk * ln2_lo)) - f);
+}
+
+phf_real phf_log(phf_real x)
+{
+    return (phf_real)log_d((double)x);
 }
 
 phf_real phf_wrap_angle(phf_real x)

@@ -825,26 +825,6 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
 
 /* ---- Bending energy: closed form ----------------------------------------- */
 
-/* Natural logarithm of x in [2^-200, 2^200] (else NaN): x = 2^k m with
- * m in [sqrt(1/2), sqrt(2)], then ln m = 2 atanh(s), s = (m - 1) / (m + 1),
- * |s| <= 0.172, by its series to s^23 (the next term is below 1e-19 of
- * ln m).  Only + - * /: the same bits on every target.  Bounded: at most
- * 200 halvings or doublings (one or two for the planner's arguments). */
-static phf_real ph_log(phf_real x)
-{
-    const phf_real ln2_hi = PHF_R(6.93147180369123816490e-01), ln2_lo = PHF_R(1.90821492927058770002e-10);
-    phf_real m = x, s, s2, sum;
-    int k = 0, j;
-    while (m > PHF_R(1.4142135623730951) && k < 201) { m *= PHF_R(0.5); ++k; }
-    while (m < PHF_R(0.70710678118654752) && k > -201) { m *= PHF_R(2.0); --k; }
-    if (k > 200 || k < -200 || !(m > PHF_R(0.0))) return (phf_real)NAN;
-    s = (m - PHF_R(1.0)) / (m + PHF_R(1.0));
-    s2 = s * s;
-    sum = PHF_R(1.0) / PHF_R(23.0);
-    for (j = 21; j >= 1; j -= 2) sum = sum * s2 + PHF_R(1.0) / (phf_real)j;
-    return (phf_real)k * ln2_hi + ((phf_real)k * ln2_lo + PHF_R(2.0) * s * sum);
-}
-
 static phf_real cx_n1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
 
 static phf_vec2 cx_inv(phf_vec2 z)
@@ -926,7 +906,7 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
         lq[i] = phf_v2_dot(pq, pq) / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
     }
     /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
-    lg = ph_log(lq[0] / lq[1]);
+    lg = phf_log(lq[0] / lq[1]);
     tlog = PHF_R(0.5) * (re_c1[0] - re_c1[1]) * lg;
     sa += PHF_R(0.25) * (c1n[0] + c1n[1]) * phf_fabs(lg);
     *energy = PHF_R(2.0) * total + tlog;

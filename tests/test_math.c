@@ -1,5 +1,6 @@
 /* test_math.c -- our own sin/cos/atan2 against glibc's libm (<= 2 ulp). */
 #include <stdint.h>
+#include <float.h>
 #include "check_util.h"
 
 /* Distance in units in the last place between two finite doubles. */
@@ -101,6 +102,39 @@ START_TEST(atan2_special_values_follow_c99_annex_f)
 }
 END_TEST
 
+START_TEST(log_within_2_ulp_of_libm)
+{
+    phf_rng r;
+    int i;
+    phf_rng_seed(&r, 13u, 0u);
+    /* every binade, normal and subnormal */
+    for (i = 0; i < 300000; ++i) {
+        double x = ldexp(test_uniform(&r, 0.5, 1.0), (int)phf_rng_below(&r, 2098) - 1073);
+        ck_assert_ulp(phf_log(x), log(x), 2, x);
+    }
+    /* near 1, where the result is tiny and a relative error shows */
+    for (i = 0; i < 100000; ++i) {
+        double x = 1.0 + test_uniform(&r, -0.3, 0.42) * ldexp(1.0, -(int)phf_rng_below(&r, 50));
+        ck_assert_ulp(phf_log(x), log(x), 2, x);
+    }
+    /* the reduction's boundary, sqrt(2), and the extremes */
+    ck_assert_ulp(phf_log(1.4142135623730951), log(1.4142135623730951), 2, 1.4142135623730951);
+    ck_assert_ulp(phf_log(nextafter(1.4142135623730951, 2.0)), log(nextafter(1.4142135623730951, 2.0)), 2, 1.4142135623730951);
+    ck_assert_ulp(phf_log(DBL_MAX), log(DBL_MAX), 2, DBL_MAX);
+    ck_assert_ulp(phf_log(4.9406564584124654e-324), log(4.9406564584124654e-324), 2, 4.9406564584124654e-324);
+}
+END_TEST
+
+START_TEST(log_special_values)
+{
+    ck_assert(phf_log(1.0) == 0.0 && !signbit(phf_log(1.0)));
+    ck_assert(isinf(phf_log(0.0)) && phf_log(0.0) < 0.0);
+    ck_assert(isinf(phf_log(-0.0)) && phf_log(-0.0) < 0.0);
+    ck_assert(isinf(phf_log(INFINITY)) && phf_log(INFINITY) > 0.0);
+    ck_assert(isnan(phf_log(-1.0)) && isnan(phf_log(-INFINITY)) && isnan(phf_log(NAN)));
+}
+END_TEST
+
 START_TEST(wrap_angle_lands_in_half_open_interval)
 {
     phf_rng r;
@@ -133,6 +167,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, sin_cos_special_values);
     tcase_add_test(tc, atan2_within_2_ulp_of_libm);
     tcase_add_test(tc, atan2_special_values_follow_c99_annex_f);
+    tcase_add_test(tc, log_within_2_ulp_of_libm);
+    tcase_add_test(tc, log_special_values);
     tcase_add_test(tc, wrap_angle_lands_in_half_open_interval);
     tcase_add_test(tc, constants_are_the_nearest_doubles);
     suite_add_tcase(s, tc);

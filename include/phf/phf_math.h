@@ -7,8 +7,8 @@
  * (+ - * / sqrt, fabs, floor) are the same everywhere as long as the
  * compiler does not fuse them (the library is built with
  * -ffp-contract=off).  libm's transcendental functions differ between C
- * libraries, so the core uses its own phf_sin, phf_cos and phf_atan2
- * below, never sin/cos/atan2 from <math.h>.
+ * libraries, so the core uses its own phf_sin, phf_cos, phf_atan2 and
+ * phf_log below, never sin/cos/atan2/log from <math.h>.
  */
 #ifndef PHF_MATH_H
 #define PHF_MATH_H
@@ -61,7 +61,7 @@ static inline int phf_v2_isfinite(phf_vec2 a) { return phf_isfinite(a.x) && phf_
 
 /* ---- Our own transcendental functions -------------------------------------
  * Accurate to <= 2 ulp (tested against libm) for |x| <= 1e6 (sin, cos) and
- * all finite arguments (atan2); outside |x| <= 1e6 sin/cos lose accuracy
+ * all finite arguments (atan2, log); outside |x| <= 1e6 sin/cos lose accuracy
  * gracefully but stay in [-1, 1].  Non-finite input gives NaN (sin, cos) or
  * follows C99 Annex F (atan2).  Angles in rad. */
 PHF_API phf_real phf_sin(phf_real x);
@@ -72,6 +72,10 @@ PHF_API void phf_sincos(phf_real x, phf_real *s, phf_real *c);
 PHF_API phf_real phf_atan2(phf_real y, phf_real x);
 /* x wrapped to (-pi, pi]. */
 PHF_API phf_real phf_wrap_angle(phf_real x);
+/* Natural logarithm, <= 2 ulp (tested against libm) for every positive
+ * finite x, subnormals included; log(+0) = -inf, log(+inf) = +inf, NaN for
+ * x < 0 or NaN. */
+PHF_API phf_real phf_log(phf_real x);
 
 #ifdef __cplusplus
 }
