@@ -11,15 +11,20 @@
  *    limit on the whole segment or on a piece holding the sample (its
  *    excess would be <= 0 and add nothing); a failing part's halves are
  *    screened with coefficients split from the part's (de Casteljau);
- *  - for the radar cost unless a piece holding it is proven out of reach
- *    of every radar: the piece lies in the disc about the midpoint of its
- *    chord with radius half its arc length (an ellipse with the chord's
- *    ends as foci holds it), and every UAV lies within the safety radius
- *    of the centre.
+ *  - for the radar cost of a radar unless a piece holding it is proven out
+ *    of that radar's reach: the piece lies in the disc about the midpoint
+ *    of its chord with radius half its arc length (an ellipse with the
+ *    chord's ends as foci holds it), and every UAV lies within the safety
+ *    radius of the centre.  Each piece keeps the set of radars it may
+ *    reach; a sample tests its centre against those only, and its UAVs
+ *    against the radars the centre is in reach of.
+ * A sample's frame comes from the power form of w with one division (the
+ * tangent only for the radar cost, dkappa/ds only for the limits).
  * The sums are those of evaluating every sample, in the same order, up to
- * rounding: the centre comes from a power form (not de Casteljau) and a
- * UAV's speed factor is sqrt(Q), which round differently in the last bits,
- * and a sampled excess the screen proves <= 0 could round above 0.
+ * rounding: the centre and w come from power forms (not de Casteljau), a
+ * UAV's speed factor is sqrt(Q) and kappa, dkappa/ds share a reciprocal,
+ * which round differently in the last bits, and a sampled excess the
+ * screen proves <= 0 could round above 0.
  * One addition: a piece whose limits are sampled without any excess is
  * also searched between its samples (refine_limits), and the excess found
  * there is added.
@@ -27,6 +32,7 @@
 #include "phf_internal_plan.h"
 #include "phf_internal_formation.h"
 #include "phf_internal_ph.h"
+#include "phf_internal_complex.h"
 
 /* Pieces per segment: 2^SAMPLE_LEVELS, <= 32 (a bit mask). */
 #define SAMPLE_LEVELS 3
@@ -38,9 +44,13 @@ typedef struct sample_ctx {
     const phf_ph5 *seg;
     const phf_sample_limits *L;         /* the tightened limits */
     int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
+    phf_real reach2[PHF_MAX_RADARS];    /* (radius + safety radius)^2 of near[q] */
     /* Power form of the position minus p[0] and of the arc length (set
      * when n_near > 0): x(t) - p0.x = sum_k px[k] t^k, ... */
     phf_real px[6], py[6], ps[6];
+    /* Power form of the preimage, w(t) = wp[0] + wp[1] t + wp[2] t^2 (set
+     * before the first sample). */
+    phf_vec2 wp[3];
 } sample_ctx;
 
 /* The limits tightened by `margin` (relative). */
@@ -329,19 +339,20 @@ static int radar_near(const box2 *b, const phf_radar *rd, phf_real reach)
     return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
 }
 
-/* Is some radar of c->near within its radius + r (km) of the disc about
- * centre m with radius e? */
-static int disc_in_reach(const sample_ctx *c, phf_vec2 m, phf_real e, phf_real r)
+/* The near radars of `mask` (bits index c->near) that come within their
+ * radius + r (km) of the disc about centre m with radius e. */
+static unsigned disc_reach(const sample_ctx *c, unsigned mask, phf_vec2 m, phf_real e, phf_real r)
 {
     const phf_threat_map *map = &c->x->sc->map;
+    unsigned hit = 0u;
     int q;
     for (q = 0; q < c->n_near; ++q) {
         const phf_radar *rd = &map->radar[c->near[q]];
         phf_vec2 d = phf_v2_sub(m, rd->center);
         phf_real reach = rd->radius + r + e;
-        if (phf_v2_dot(d, d) < reach * reach) return 1;
+        if ((mask >> q & 1u) && phf_v2_dot(d, d) < reach * reach) hit |= 1u << q;
     }
-    return 0;
+    return hit;
 }
 
 /* c[k] = coefficient of t^k of the degree-5 Bernstein polynomial b:
@@ -387,21 +398,22 @@ static phf_vec2 centre_at(const sample_ctx *c, phf_real t)
     return phf_v2(c->seg->p[0].x + horner5(c->px, t), c->seg->p[0].y + horner5(c->py, t));
 }
 
-/* Bit p set: piece p may bring a UAV within a near radar's circle.
- * Slack 1e-9 (relative, and km) on the disc for the rounding of the ends
- * and lengths. */
-static unsigned radar_pieces(const sample_ctx *c, int n_pieces)
+/* rmask[p]: the near radars (bits index c->near) piece p may bring a UAV
+ * within the circle of; returns their union.  Slack 1e-9 (relative, and
+ * km) on the disc for the rounding of the ends and lengths. */
+static unsigned radar_pieces(const sample_ctx *c, int n_pieces, unsigned rmask[SAMPLE_PIECES])
 {
     phf_real r = c->x->sc->formation.safety_radius;
     phf_vec2 a, b;
     phf_real sa, sb;
-    unsigned mask = 0u;
+    unsigned all = 0u;
     int p, j0, j1, np = c->x->np_seg;
+    for (p = 0; p < n_pieces; ++p) rmask[p] = 0u;
     if (c->n_near == 0) return 0u;
     /* The whole segment first: the disc about the middle of p0 p5. */
-    if (!disc_in_reach(c, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
-                       PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r))
-        return 0u;
+    all = disc_reach(c, ~0u, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
+                     PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
+    if (all == 0u) return 0u;
     a = c->seg->p[0];
     sa = PHF_R(0.0);
     for (p = 0; p < n_pieces; ++p) {
@@ -410,13 +422,13 @@ static unsigned radar_pieces(const sample_ctx *c, int n_pieces)
         t1 = (phf_real)j1 / (phf_real)np;
         b = centre_at(c, t1);
         sb = horner5(c->ps, t1);
-        if (disc_in_reach(c, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
-                          PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r))
-            mask |= 1u << p;
+        rmask[p] = disc_reach(c, all, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
+                              PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
         a = b;
         sa = sb;
     }
-    return mask;
+    for (p = 0, all = 0u; p < n_pieces; ++p) all |= rmask[p];
+    return all;
 }
 
 /* ---- One sample ----------------------------------------------------------------- */
@@ -425,12 +437,6 @@ static void add_violation(phf_sample_sums *out, phf_real v)
 {
     out->violated = 1;
     out->violation += v;
-}
-
-/* Is some near radar within its radius + r (km) of the centre at p? */
-static int radar_in_reach(const sample_ctx *c, phf_vec2 p, phf_real r)
-{
-    return disc_in_reach(c, p, PHF_R(0.0), r);
 }
 
 /* Limits of UAV u at a sample with centre curvature kappa and rate dkappa;
@@ -460,13 +466,16 @@ static int uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dk
     return 0;
 }
 
-/* Radar cost of UAV u at a sample (frame fr, trapezoid weight wt):
+/* Radar cost of UAV u at a sample (frame fr, trapezoid weight times sigma
+ * wsig) from the near radars of `in` (those the centre is in reach of):
  * 1 / d^4 per radar whose circle holds it, times ds_uav = sqrt(Q) sigma dt. */
-static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wt, phf_sample_sums *out)
+static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wsig, unsigned in,
+                         phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     const phf_threat_map *map = &c->x->sc->map;
     phf_vec2 sl = f->slot[u], pos;
+    phf_real sf = PHF_R(-1.0);   /* sqrt(Q), formed at the first circle that holds the UAV */
     int q;
     /* c + x T + y N, N = T turned left */
     pos.x = fr->pos.x + sl.x * fr->tangent.x - sl.y * fr->tangent.y;
@@ -475,37 +484,74 @@ static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, ph
         const phf_radar *rd = &map->radar[c->near[q]];
         phf_vec2 d = phf_v2_sub(pos, rd->center);
         phf_real d2 = phf_v2_dot(d, d);
-        if (d2 < rd->radius * rd->radius) {
+        if ((in >> q & 1u) && d2 < rd->radius * rd->radius) {
             d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
-            out->radar += wt * fr->sigma * phf_uav_speed_factor(sl, fr->kappa) / (d2 * d2);
+            if (sf < PHF_R(0.0)) sf = phf_uav_speed_factor(sl, fr->kappa);
+            out->radar += wsig * sf / (d2 * d2);
         }
     }
 }
 
+/* The frame at t from the power form of w, with one division: the tangent
+ * only when `tangent`, dkappa/ds only when `rate` (as
+ * phf_ph5_frame_shape, up to rounding; a cusp, sigma = 0, is left to it). */
+static void frame_at(const sample_ctx *c, phf_real t, int tangent, int rate, phf_ph5_frame *fr)
+{
+    const phf_vec2 *wp = c->wp;
+    phf_vec2 w, dw;
+    phf_real sig, inv, n;
+    w = phf_v2_add(wp[0], phf_v2_scale(phf_v2_add(wp[1], phf_v2_scale(wp[2], t)), t));
+    dw = phf_v2_add(wp[1], phf_v2_scale(wp[2], PHF_R(2.0) * t));
+    sig = phf_v2_dot(w, w);
+    if (!(sig > PHF_R(0.0))) {
+        phf_vec2 pos = fr->pos;
+        phf_ph5_frame_shape(c->seg, t, tangent, fr);
+        fr->pos = pos;
+        return;
+    }
+    inv = PHF_R(1.0) / sig;
+    n = phf_v2_cross(w, dw);
+    fr->sigma = sig;
+    fr->kappa = PHF_R(2.0) * n * inv * inv;
+    if (tangent) fr->tangent = phf_v2_scale(phf_cx_mul(w, w), inv);
+    /* dkappa/ds = 2 (N' sigma - 2 N sigma') / sigma^4, N' = Im(conj(w) w''), w'' = 2 wp[2] */
+    if (rate) {
+        phf_real dn = PHF_R(2.0) * phf_v2_cross(w, wp[2]), dsig = PHF_R(2.0) * phf_v2_dot(w, dw);
+        fr->dkappa_ds = PHF_R(2.0) * (dn * sig - PHF_R(2.0) * n * dsig) * (inv * inv) * (inv * inv);
+    }
+}
+
 /* Sample t (trapezoid weight wt): the limits when `limits`, the radar
- * cost when `radar`.  Returns 1 when it added a limit excess. */
-static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, int radar, phf_sample_sums *out)
+ * cost from the near radars of `radars` (bits index c->near).  Returns 1
+ * when it added a limit excess. */
+static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, unsigned radars, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     phf_ph5_frame fr;
     int u, exceeded = 0;
-    phf_vec2 centre = phf_v2(PHF_R(0.0), PHF_R(0.0));
-    if (radar) {
-        centre = centre_at(c, t);
+    unsigned in = 0u;
+    fr.pos = phf_v2(PHF_R(0.0), PHF_R(0.0));
+    if (radars) {
+        const phf_threat_map *map = &c->x->sc->map;
+        int q;
+        fr.pos = centre_at(c, t);
         /* Every slot lies within the safety radius of the centre. */
-        radar = radar_in_reach(c, centre, f->safety_radius);
-        if (!radar && !limits) return 0;
+        for (q = 0; q < c->n_near; ++q) {
+            phf_vec2 d = phf_v2_sub(fr.pos, map->radar[c->near[q]].center);
+            if ((radars >> q & 1u) && phf_v2_dot(d, d) < c->reach2[q]) in |= 1u << q;
+        }
+        if (!in && !limits) return 0;
     }
-    phf_ph5_frame_shape(c->seg, t, radar, &fr);   /* the tangent places the UAVs */
-    fr.pos = centre;
-    if (limits && phf_fabs(fr.kappa) > c->L->kappa_lim) {
-        add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
-        exceeded = 1;
+    frame_at(c, t, in != 0u, limits, &fr);   /* the tangent places the UAVs */
+    if (limits) {
+        if (phf_fabs(fr.kappa) > c->L->kappa_lim) {
+            add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
+            exceeded = 1;
+        }
+        for (u = 0; u < f->n_slots; ++u) exceeded |= uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
     }
-    for (u = 0; u < f->n_slots; ++u) {
-        if (limits) exceeded |= uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
-        if (radar) uav_radar_at(c, u, &fr, wt, out);
-    }
+    if (in)
+        for (u = 0; u < f->n_slots; ++u) uav_radar_at(c, u, &fr, wt * fr.sigma, in, out);
     return exceeded;
 }
 
@@ -556,8 +602,9 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     const phf_threat_map *map = &x->sc->map;
     sample_ctx c;
     box2 box;
-    unsigned lim_mask, rad_mask;
+    unsigned lim_mask, rad_any, rmask[SAMPLE_PIECES];
     int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
+    phf_real w_in = PHF_R(1.0) / (phf_real)np, w_end = PHF_R(0.5) * w_in;   /* trapezoid weights */
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
     c.x = x;
     c.seg = seg;
@@ -565,22 +612,32 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     box = control_box(seg);
     c.n_near = 0;
     for (q = 0; q < map->n_radars; ++q)
-        if (radar_near(&box, &map->radar[q], f->safety_radius)) c.near[c.n_near++] = q;
+        if (radar_near(&box, &map->radar[q], f->safety_radius)) {
+            phf_real reach = map->radar[q].radius + f->safety_radius;
+            c.reach2[c.n_near] = reach * reach;
+            c.near[c.n_near++] = q;
+        }
     if (c.n_near > 0) set_power_forms(&c);
     lim_mask = limit_pieces(&c, n_pieces);
-    rad_mask = radar_pieces(&c, n_pieces);
+    rad_any = radar_pieces(&c, n_pieces, rmask);
+    if (!(lim_mask | rad_any)) return;
+    c.wp[0] = seg->w[0];
+    c.wp[1] = phf_v2_scale(phf_v2_sub(seg->w[1], seg->w[0]), PHF_R(2.0));
+    c.wp[2] = phf_v2_add(phf_v2_sub(seg->w[0], phf_v2_scale(seg->w[1], PHF_R(2.0))), seg->w[2]);
     for (p = 0; p < n_pieces; ++p) {
         int j, j0, j1, exceeded = 0;
-        if (!((lim_mask | rad_mask) >> p & 1u)) continue;
+        if (!(lim_mask >> p & 1u) && rmask[p] == 0u) continue;
         piece_samples(p, n_pieces, np, &j0, &j1);
         for (j = p == 0 ? j0 : j0 + 1; j <= j1; ++j) {
             /* The end sample is shared with the next piece: a proof for
-             * either piece covers it. */
-            unsigned here = (j == j1 && p + 1 < n_pieces) ? (3u << p) : (1u << p);
-            int limits = (lim_mask & here) == here, radar = (rad_mask & here) == here;
-            phf_real t = (phf_real)j / (phf_real)np;
-            phf_real wt = ((j == 0 || j == np) ? PHF_R(0.5) : PHF_R(1.0)) / (phf_real)np;
-            if (limits || radar) exceeded |= sample_point(&c, t, wt, limits, radar, out);
+             * either piece covers it (a radar out of either's reach). */
+            int shared = j == j1 && p + 1 < n_pieces;
+            unsigned here = shared ? (3u << p) : (1u << p);
+            unsigned radars = shared ? rmask[p] & rmask[p + 1] : rmask[p];
+            int limits = (lim_mask & here) == here;
+            if (limits || radars)
+                exceeded |= sample_point(&c, (phf_real)j / (phf_real)np, (j == 0 || j == np) ? w_end : w_in,
+                                         limits, radars, out);
         }
         if ((lim_mask >> p & 1u) && !exceeded)
             refine_limits(&c, (phf_real)j0 / (phf_real)np, (phf_real)j1 / (phf_real)np, out);
