@@ -164,13 +164,25 @@ static int uavs_within(const sample_ctx *c, const phf_sample_limits *L, phf_real
  * the products again). */
 typedef struct part_coefs { phf_real s[5], n[3], m[6]; } part_coefs;
 
+/* q->m from q->s and q->n, those of a part of length h (relative): N_t
+ * = N_u / h, sigma_t = sigma_u / h. */
+static void part_m(part_coefs *q, phf_real h)
+{
+    phf_real dn[2], ds[4], ih = PHF_R(1.0) / h;
+    int i;
+    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * ih * (q->n[i + 1] - q->n[i]);
+    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * ih * (q->s[i + 1] - q->s[i]);
+    for (i = 0; i < 6; ++i) q->m[i] = PHF_R(0.0);
+    BERN_MUL_ADD(dn, 1, q->s, 4, w14, PHF_R(1.0), q->m);
+    BERN_MUL_ADD(q->n, 2, ds, 3, w23, PHF_R(-2.0), q->m);
+}
+
 /* The coefficients of the part [a, a + h] from the preimage restricted
  * there (v(u) = w(a + h u), as w_restrict gives): with v, sigma is the
  * same, Im(conj(v) v_u) = h N and the M formed from v is h^2 M. */
 static void part_from_preimage(const phf_vec2 v[3], phf_real h, part_coefs *q)
 {
-    phf_real dn[2], ds[4], ih = PHF_R(1.0) / h;
-    int i;
+    phf_real ih = PHF_R(1.0) / h;
     q->s[0] = phf_v2_dot(v[0], v[0]);
     q->s[1] = phf_v2_dot(v[0], v[1]);
     q->s[2] = (PHF_R(2.0) * phf_v2_dot(v[1], v[1]) + phf_v2_dot(v[0], v[2])) / PHF_R(3.0);
@@ -179,12 +191,17 @@ static void part_from_preimage(const phf_vec2 v[3], phf_real h, part_coefs *q)
     q->n[0] = PHF_R(2.0) * ih * phf_v2_cross(v[0], v[1]);
     q->n[1] = ih * phf_v2_cross(v[0], v[2]);
     q->n[2] = PHF_R(2.0) * ih * phf_v2_cross(v[1], v[2]);
-    /* M in t: N_t = N_u / h, sigma_t = sigma_u / h. */
-    for (i = 0; i < 2; ++i) dn[i] = PHF_R(2.0) * ih * (q->n[i + 1] - q->n[i]);
-    for (i = 0; i < 4; ++i) ds[i] = PHF_R(4.0) * ih * (q->s[i + 1] - q->s[i]);
-    for (i = 0; i < 6; ++i) q->m[i] = PHF_R(0.0);
-    BERN_MUL_ADD(dn, 1, q->s, 4, w14, PHF_R(1.0), q->m);
-    BERN_MUL_ADD(q->n, 2, ds, 3, w23, PHF_R(-2.0), q->m);
+    part_m(q, h);
+}
+
+/* The whole segment's: sigma and N are its own seg->sigma and seg->knum
+ * (phf_ph.h), only M is formed. */
+static void part_of_segment(const phf_ph5 *seg, part_coefs *q)
+{
+    int i;
+    for (i = 0; i < 5; ++i) q->s[i] = seg->sigma[i];
+    for (i = 0; i < 3; ++i) q->n[i] = seg->knum[i];
+    part_m(q, PHF_R(1.0));
 }
 
 /* De Casteljau at r: lo holds a degree-d polynomial's coefficients on
@@ -280,7 +297,7 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
     struct { part_coefs q; int first, width; } st[SAMPLE_LEVELS + 1];
     unsigned mask;
     int top = 1, np = c->x->np_seg;
-    part_from_preimage(c->seg->w, PHF_R(1.0), &st[0].q);
+    part_of_segment(c->seg, &st[0].q);
     /* The whole segment with both curvature bounds first: it settles most segments. */
     if (part_within_limits(c, c->L, &st[0].q, 1)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
