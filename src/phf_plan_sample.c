@@ -38,6 +38,11 @@
 #define SAMPLE_LEVELS 3
 #define SAMPLE_PIECES (1 << SAMPLE_LEVELS)
 
+/* A set of a segment's near radars: bit q for c->near[q] (unsigned long
+ * has at least 32 bits). */
+typedef unsigned long radar_set;
+PHF_STATIC_ASSERT(PHF_MAX_RADARS <= 32, near_radars_fit_in_a_radar_set);
+
 /* Everything a sample is checked against. */
 typedef struct sample_ctx {
     const phf_plan_scratch *x;
@@ -46,7 +51,7 @@ typedef struct sample_ctx {
     int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
     phf_real reach2[PHF_MAX_RADARS];    /* (radius + safety radius)^2 of near[q] */
     /* Power form of the position minus p[0] and of the arc length (set
-     * when n_near > 0): x(t) - p0.x = sum_k px[k] t^k, ... */
+     * when some radar may be reached): x(t) - p0.x = sum_k px[k] t^k, ... */
     phf_real px[6], py[6], ps[6];
     /* Power form of the preimage, w(t) = wp[0] + wp[1] t + wp[2] t^2 (set
      * before the first sample). */
@@ -356,18 +361,18 @@ static int radar_near(const box2 *b, const phf_radar *rd, phf_real reach)
     return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
 }
 
-/* The near radars of `mask` (bits index c->near) that come within their
+/* The near radars of `mask` that come within their
  * radius + r (km) of the disc about centre m with radius e. */
-static unsigned disc_reach(const sample_ctx *c, unsigned mask, phf_vec2 m, phf_real e, phf_real r)
+static radar_set disc_reach(const sample_ctx *c, radar_set mask, phf_vec2 m, phf_real e, phf_real r)
 {
     const phf_threat_map *map = &c->x->sc->map;
-    unsigned hit = 0u;
+    radar_set hit = 0u;
     int q;
     for (q = 0; q < c->n_near; ++q) {
         const phf_radar *rd = &map->radar[c->near[q]];
         phf_vec2 d = phf_v2_sub(m, rd->center);
         phf_real reach = rd->radius + r + e;
-        if ((mask >> q & 1u) && phf_v2_dot(d, d) < reach * reach) hit |= 1u << q;
+        if ((mask >> q & 1u) && phf_v2_dot(d, d) < reach * reach) hit |= (radar_set)1u << q;
     }
     return hit;
 }
@@ -415,22 +420,23 @@ static phf_vec2 centre_at(const sample_ctx *c, phf_real t)
     return phf_v2(c->seg->p[0].x + horner5(c->px, t), c->seg->p[0].y + horner5(c->py, t));
 }
 
-/* rmask[p]: the near radars (bits index c->near) piece p may bring a UAV
- * within the circle of; returns their union.  Slack 1e-9 (relative, and
+/* rmask[p]: the near radars piece p may bring a UAV within the circle of;
+ * returns their union (and sets the power forms where it is not empty).  Slack 1e-9 (relative, and
  * km) on the disc for the rounding of the ends and lengths. */
-static unsigned radar_pieces(const sample_ctx *c, int n_pieces, unsigned rmask[SAMPLE_PIECES])
+static radar_set radar_pieces(sample_ctx *c, int n_pieces, radar_set rmask[SAMPLE_PIECES])
 {
     phf_real r = c->x->sc->formation.safety_radius;
     phf_vec2 a, b;
     phf_real sa, sb;
-    unsigned all = 0u;
+    radar_set all = 0u;
     int p, j0, j1, np = c->x->np_seg;
     for (p = 0; p < n_pieces; ++p) rmask[p] = 0u;
     if (c->n_near == 0) return 0u;
     /* The whole segment first: the disc about the middle of p0 p5. */
-    all = disc_reach(c, ~0u, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
+    all = disc_reach(c, ~(radar_set)0u, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
                      PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
     if (all == 0u) return 0u;
+    set_power_forms(c);   /* for the piece ends and the samples */
     a = c->seg->p[0];
     sa = PHF_R(0.0);
     for (p = 0; p < n_pieces; ++p) {
@@ -484,26 +490,26 @@ static int uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dk
 }
 
 /* Radar cost of UAV u at a sample (frame fr, trapezoid weight times sigma
- * wsig) from the near radars of `in` (those the centre is in reach of):
- * 1 / d^4 per radar whose circle holds it, times ds_uav = sqrt(Q) sigma dt. */
-static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wsig, unsigned in,
-                         phf_sample_sums *out)
+ * wsig) from the radars hit[0 .. n_hit - 1] (map indices, those the centre
+ * is in reach of): 1 / d^4 per radar whose circle holds it, times ds_uav =
+ * sqrt(Q) sigma dt. */
+static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wsig, const short *hit,
+                         int n_hit, phf_sample_sums *out)
 {
-    const phf_formation *f = &c->x->sc->formation;
-    const phf_threat_map *map = &c->x->sc->map;
-    phf_vec2 sl = f->slot[u], pos;
+    const phf_radar *radar = c->x->sc->map.radar;
+    phf_vec2 sl = c->x->sc->formation.slot[u], pos;
     phf_real sf = PHF_R(-1.0);   /* sqrt(Q), formed at the first circle that holds the UAV */
-    int q;
+    int k;
     /* c + x T + y N, N = T turned left */
     pos.x = fr->pos.x + sl.x * fr->tangent.x - sl.y * fr->tangent.y;
     pos.y = fr->pos.y + sl.x * fr->tangent.y + sl.y * fr->tangent.x;
-    for (q = 0; q < c->n_near; ++q) {
-        const phf_radar *rd = &map->radar[c->near[q]];
+    for (k = 0; k < n_hit; ++k) {
+        const phf_radar *rd = &radar[hit[k]];
         phf_vec2 d = phf_v2_sub(pos, rd->center);
         phf_real d2 = phf_v2_dot(d, d);
-        if ((in >> q & 1u) && d2 < rd->radius * rd->radius) {
+        if (d2 < rd->radius * rd->radius) {
             d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
-            if (sf < PHF_R(0.0)) sf = phf_uav_speed_factor(sl, fr->kappa);
+            if (sf < PHF_R(0.0)) sf = phf_sqrt(phf_uav_q(sl, fr->kappa));   /* phf_uav_speed_factor */
             out->radar += wsig * sf / (d2 * d2);
         }
     }
@@ -539,27 +545,28 @@ static void frame_at(const sample_ctx *c, phf_real t, int tangent, int rate, phf
 }
 
 /* Sample t (trapezoid weight wt): the limits when `limits`, the radar
- * cost from the near radars of `radars` (bits index c->near).  Returns 1
+ * cost from the near radars of `radars`.  Returns 1
  * when it added a limit excess. */
-static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, unsigned radars, phf_sample_sums *out)
+static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, radar_set radars, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     phf_ph5_frame fr;
     int u, exceeded = 0;
-    unsigned in = 0u;
+    short hit[PHF_MAX_RADARS];
+    int n_hit = 0;
     fr.pos = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (radars) {
-        const phf_threat_map *map = &c->x->sc->map;
+        const phf_radar *radar = c->x->sc->map.radar;
         int q;
         fr.pos = centre_at(c, t);
         /* Every slot lies within the safety radius of the centre. */
         for (q = 0; q < c->n_near; ++q) {
-            phf_vec2 d = phf_v2_sub(fr.pos, map->radar[c->near[q]].center);
-            if ((radars >> q & 1u) && phf_v2_dot(d, d) < c->reach2[q]) in |= 1u << q;
+            phf_vec2 d = phf_v2_sub(fr.pos, radar[c->near[q]].center);
+            if ((radars >> q & 1u) && phf_v2_dot(d, d) < c->reach2[q]) hit[n_hit++] = (short)c->near[q];
         }
-        if (!in && !limits) return 0;
+        if (n_hit == 0 && !limits) return 0;
     }
-    frame_at(c, t, in != 0u, limits, &fr);   /* the tangent places the UAVs */
+    frame_at(c, t, n_hit > 0, limits, &fr);   /* the tangent places the UAVs */
     if (limits) {
         if (phf_fabs(fr.kappa) > c->L->kappa_lim) {
             add_violation(out, (phf_fabs(fr.kappa) - c->L->kappa_lim) / c->x->kappa_max);
@@ -567,8 +574,8 @@ static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits
         }
         for (u = 0; u < f->n_slots; ++u) exceeded |= uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
     }
-    if (in)
-        for (u = 0; u < f->n_slots; ++u) uav_radar_at(c, u, &fr, wt * fr.sigma, in, out);
+    if (n_hit > 0)
+        for (u = 0; u < f->n_slots; ++u) uav_radar_at(c, u, &fr, wt * fr.sigma, hit, n_hit, out);
     return exceeded;
 }
 
@@ -619,7 +626,8 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     const phf_threat_map *map = &x->sc->map;
     sample_ctx c;
     box2 box;
-    unsigned lim_mask, rad_any, rmask[SAMPLE_PIECES];
+    unsigned lim_mask;
+    radar_set rad_any, rmask[SAMPLE_PIECES];
     int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
     phf_real w_in = PHF_R(1.0) / (phf_real)np, w_end = PHF_R(0.5) * w_in;   /* trapezoid weights */
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
@@ -634,7 +642,6 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
             c.reach2[c.n_near] = reach * reach;
             c.near[c.n_near++] = q;
         }
-    if (c.n_near > 0) set_power_forms(&c);
     lim_mask = limit_pieces(&c, n_pieces);
     rad_any = radar_pieces(&c, n_pieces, rmask);
     if (!(lim_mask | rad_any)) return;
@@ -650,7 +657,7 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
              * either piece covers it (a radar out of either's reach). */
             int shared = j == j1 && p + 1 < n_pieces;
             unsigned here = shared ? (3u << p) : (1u << p);
-            unsigned radars = shared ? rmask[p] & rmask[p + 1] : rmask[p];
+            radar_set radars = shared ? rmask[p] & rmask[p + 1] : rmask[p];
             int limits = (lim_mask & here) == here;
             if (limits || radars)
                 exceeded |= sample_point(&c, (phf_real)j / (phf_real)np, (j == 0 || j == np) ? w_end : w_in,
