@@ -493,12 +493,12 @@ static int uav_limits_at(const sample_ctx *c, int u, phf_real kappa, phf_real dk
  * wsig) from the radars hit[0 .. n_hit - 1] (map indices, those the centre
  * is in reach of): 1 / d^4 per radar whose circle holds it, times ds_uav =
  * sqrt(Q) sigma dt. */
-static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wsig, const short *hit,
-                         int n_hit, phf_sample_sums *out)
+static phf_real uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, phf_real wsig, const short *hit,
+                             int n_hit)
 {
     const phf_radar *radar = c->x->sc->map.radar;
     phf_vec2 sl = c->x->sc->formation.slot[u], pos;
-    phf_real sf = PHF_R(-1.0);   /* sqrt(Q), formed at the first circle that holds the UAV */
+    phf_real sf = PHF_R(-1.0), sum = PHF_R(0.0);   /* sqrt(Q), formed at the first circle that holds the UAV */
     int k;
     /* c + x T + y N, N = T turned left */
     pos.x = fr->pos.x + sl.x * fr->tangent.x - sl.y * fr->tangent.y;
@@ -510,9 +510,10 @@ static void uav_radar_at(const sample_ctx *c, int u, const phf_ph5_frame *fr, ph
         if (d2 < rd->radius * rd->radius) {
             d2 = phf_max(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
             if (sf < PHF_R(0.0)) sf = phf_sqrt(phf_uav_q(sl, fr->kappa));   /* phf_uav_speed_factor */
-            out->radar += wsig * sf / (d2 * d2);
+            sum += wsig * sf / (d2 * d2);
         }
     }
+    return sum;
 }
 
 /* The frame at t from the power form of w, with one division: the tangent
@@ -574,8 +575,12 @@ static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits
         }
         for (u = 0; u < f->n_slots; ++u) exceeded |= uav_limits_at(c, u, fr.kappa, fr.dkappa_ds, out);
     }
-    if (n_hit > 0)
-        for (u = 0; u < f->n_slots; ++u) uav_radar_at(c, u, &fr, wt * fr.sigma, hit, n_hit, out);
+    if (n_hit > 0) {
+        /* summed here and added once: no chain of additions through *out */
+        phf_real rad = PHF_R(0.0);
+        for (u = 0; u < f->n_slots; ++u) rad += uav_radar_at(c, u, &fr, wt * fr.sigma, hit, n_hit);
+        out->radar += rad;
+    }
     return exceeded;
 }
 

@@ -8,13 +8,14 @@
 
 #define MARGIN 0.01
 
-/* Every sample, the documented way (phf_internal_plan.h). */
-static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out)
+/* Every sample, the documented way (phf_internal_plan.h); *n_radars (if
+ * not NULL) gets how many radars' circles hold some UAV at some sample. */
+static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out, int *n_radars)
 {
     const phf_formation *f = &x->sc->formation;
     const phf_threat_map *map = &x->sc->map;
     double klim = x->kappa_max * (1.0 - MARGIN);
-    int np = x->np_seg, j, u, q;
+    int np = x->np_seg, j, u, q, seen[PHF_MAX_RADARS] = { 0 };
     for (j = 0; j <= np; ++j) {
         phf_ph5_frame fr;
         double t = (double)j / np, w = ((j == 0 || j == np) ? 0.5 : 1.0) / np;
@@ -48,12 +49,15 @@ static void sample_all(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample
                 const phf_radar *rd = &map->radar[q];
                 double dx = pos.x - rd->center.x, dy = pos.y - rd->center.y, d2 = dx * dx + dy * dy;
                 if (d2 < rd->radius * rd->radius) {
+                    seen[q] = 1;
                     d2 = fmax(d2, PHF_PLAN_RADAR_D_MIN * PHF_PLAN_RADAR_D_MIN);
                     out->radar += w * fr.sigma * (us.speed / f->speed) / (d2 * d2);   /* ds_uav / ds */
                 }
             }
         }
     }
+    if (n_radars)
+        for (q = 0, *n_radars = 0; q < map->n_radars; ++q) *n_radars += seen[q];
 }
 
 /* The certified verdict (phf_verify): is every limit, tightened by
@@ -87,6 +91,7 @@ START_TEST(test_screened_sums_equal_full_sums)
     phf_plan_settings set;
     phf_rng rng;
     int trial, n_violated = 0, n_radar = 0, n_clean = 0, n_mixed = 0, n_between = 0, n_hidden = 0, n_caught = 0;
+    int n_two = 0;
     static const int nps[4] = { 50, 7, 2, 64 };
     paper_pose_fill[0](&sc, &set);
     phf_rng_seed(&rng, 42u, 7u);
@@ -94,6 +99,7 @@ START_TEST(test_screened_sums_equal_full_sums)
     x.sc = &sc;
     for (trial = 0; trial < 4000; ++trial) {
         phf_sample_sums fast = { 0.0, 0, 0.0 }, full = { 0.0, 0, 0.0 };
+        int radars_hit;
         phf_vec2 p0, p1;
         phf_ph5 seg;
         double len = test_uniform(&rng, 2.0, 30.0), dir = test_uniform(&rng, -PHF_PI, PHF_PI);
@@ -110,7 +116,7 @@ START_TEST(test_screened_sums_equal_full_sums)
         x.np_seg = nps[trial % 4];
         phf_plan_sample_setup(&x);
         phf_plan_sample_segment(&x, &seg, &fast);
-        sample_all(&x, &seg, &full);
+        sample_all(&x, &seg, &full, &radars_hit);
         if (fast.violation > full.violation * (1.0 + 1e-12)) {
             /* found between the samples: a real excess (not a false alarm) */
             ck_assert_int_eq(fast.violated, 1);
@@ -134,12 +140,16 @@ START_TEST(test_screened_sums_equal_full_sums)
         n_radar += full.radar > 0.0;
         n_clean += !full.violated && full.radar == 0.0;
         n_mixed += full.violated && full.radar > 0.0;
+        n_two += radars_hit >= 2;
     }
     /* Every kind of segment was seen, so the equalities above meant something. */
     ck_assert_int_gt(n_violated, 200);
     ck_assert_int_gt(n_radar, 200);
     ck_assert_int_gt(n_clean, 200);
     ck_assert_int_gt(n_mixed, 50);
+    /* Segments in two circles: each piece and sample keeps its own set of
+     * radars in reach, so these check that no set loses a radar. */
+    ck_assert_int_gt(n_two, 20);
     /* Excesses between the samples were found, and every segment that
      * breaks the true limits where no sample shows it was penalised. */
     ck_assert_int_gt(n_between, 20);
