@@ -379,6 +379,25 @@ static phf_real allowance(const phf_vec2 *p, int n, const phf_real *extra, int n
     return ALLOWANCE_REL * m;
 }
 
+/* check_ctrl, points_box and the magnitude allowance() takes of the
+ * points, in the one pass the screen makes per curve: the largest
+ * |coordinate| is that of a side of the box, exactly. */
+static phf_status ctrl_box(const phf_vec2 *p, int n, aabb *b, phf_real *mag)
+{
+    int i;
+    if (!p) return PHF_E_NULL;
+    if (n < 2 || n > PHF_GEOM_MAX_BEZIER_POINTS) return PHF_E_BAD_ARG;
+    b->x0 = b->x1 = p[0].x;
+    b->y0 = b->y1 = p[0].y;
+    for (i = 0; i < n; ++i) {
+        if (!phf_v2_isfinite(p[i])) return PHF_E_NONFINITE;
+        b->x0 = phf_min(b->x0, p[i].x); b->x1 = phf_max(b->x1, p[i].x);
+        b->y0 = phf_min(b->y0, p[i].y); b->y1 = phf_max(b->y1, p[i].y);
+    }
+    *mag = phf_max(phf_max(PHF_R(1.0), phf_max(-b->x0, b->x1)), phf_max(-b->y0, b->y1));
+    return PHF_OK;
+}
+
 /* What the branch and bound measures over a curve: the signed distance to
  * a rectangle, or the slack inside the area (a box too). */
 enum { MEASURE_RECT = 0, MEASURE_AREA = 1 };
@@ -408,10 +427,11 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
  * separation is at most its distance len (its mean over the control
  * points is u.(c - q) = len), so when len < `useless` it is not computed
  * either: a caller whose decisions ignore any bound below `useless` passes
- * it (others pass -PHF_GEOM_FAR).  Rounding (a few ulps of the largest
+ * it (others pass -PHF_GEOM_FAR).  known, if not NULL, is points_box(p, n)
+ * (the caller has it).  Rounding (a few ulps of the largest
  * coordinate, |u| = 1 to an ulp) is far inside the callers' allowance. */
 static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
-                              phf_real useless)
+                              phf_real useless, const aabb *known)
 {
     phf_real lb, cx = PHF_R(0.0), cy = PHF_R(0.0), vx, vy, len;
     aabb b;
@@ -421,7 +441,7 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
         for (i = 1; i < n; ++i) lb = phf_min(lb, measure_point(kind, p[i], box));
         return lb;
     }
-    b = points_box(p, n);
+    b = known ? *known : points_box(p, n);
     lb = box_rect_sdist_lower(&b, box);
     if (lb >= enough) return lb;
     vx = p[0].y - p[n - 1].y;
@@ -532,15 +552,15 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         if (out->upper < stop_below) {
             /* Violated: the bounds of what is left, then stop. */
             out->verdict = PHF_VERDICT_VIOLATED;
-            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR) - slack);
+            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
             for (i = 0; i < top; ++i) {
                 piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
-                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR) - slack);
+                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
             }
             return;
         }
         /* certified: minus the rounding allowance */
-        lb = measure_lower(kind, p, n, box, thresh + slack, -PHF_GEOM_FAR) - slack;
+        lb = measure_lower(kind, p, n, box, thresh + slack, -PHF_GEOM_FAR, NULL) - slack;
         /* Dismissed when settled; when only the rounding allowance keeps it
          * open (further bisection cannot help: a graze) it is settled too
          * in the search for the minimum, undecided in a yes/no test, as it
@@ -577,9 +597,9 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
  * measures it as the left half's end and the right half's start), and
  * skips the separation bound where it cannot reach the thresholds (see
  * measure_lower: a bound below r - 3 slack neither settles a piece nor
- * makes it stuck). */
-static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_rect *rc, phf_real r, int max_depth,
-                             phf_real slack, int *pieces)
+ * makes it stuck).  ctrl_box is points_box(ctrl, n). */
+static int rect_search_clear(const phf_vec2 *ctrl, int n, const aabb *ctrl_box, const phf_rect *rc, phf_real r,
+                             int max_depth, phf_real slack, int *pieces)
 {
     bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
     phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
@@ -596,7 +616,7 @@ static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_rect *rc, ph
         known = 0;
         if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
         if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
-        lb = measure_lower(MEASURE_RECT, p, n, rc, enough, useless) - slack;
+        lb = measure_lower(MEASURE_RECT, p, n, rc, enough, useless, cur.depth == 0 ? ctrl_box : NULL) - slack;
         if (lb >= r) continue;                                          /* settled */
         if (lb + PHF_R(2.0) * slack >= r || cur.depth >= max_depth || *pieces >= PHF_GEOM_MAX_PIECES)
             return 0;                                                   /* stuck, or a limit: undecided */
@@ -699,7 +719,7 @@ static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int 
         }
         if (!witnesses) {
             /* the verdict alone: the first rectangle not proven ends the test */
-            if (!rect_search_clear(ctrl, n, rc, r, max_depth, s, &out->pieces)) {
+            if (!rect_search_clear(ctrl, n, &b, rc, r, max_depth, s, &out->pieces)) {
                 out->verdict = PHF_VERDICT_UNDECIDED;
                 return;
             }
@@ -1076,7 +1096,7 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
 {
     unsigned cand[VIOL_WORDS];
     phf_curve_check cc;
-    phf_real slack;
+    phf_real slack, mag;
     aabb b;
     const short *near = NULL;
     int i, k, pieces = 0, area_on = 0, any = 0, n_near = 0;
@@ -1085,11 +1105,10 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     *clear = 0;
     if (!map) return PHF_E_NULL;
     if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if ((st = ctrl_box(ctrl, n_ctrl, &b, &mag)) != PHF_OK) return st;
     if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH || n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES ||
         (reg && (reg->n_near < 0 || reg->n_near > map->n_rects)))
         return PHF_E_BAD_ARG;
-    b = points_box(ctrl, n_ctrl);
     /* Control points inside the region: its list and area verdict hold. */
     if (reg && !(b.x0 < reg->lo.x) && !(b.y0 < reg->lo.y) && !(b.x1 > reg->hi.x) && !(b.y1 > reg->hi.y)) {
         near = reg->near;
@@ -1098,18 +1117,27 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
         reg = NULL;
     }
     if (!reg || !reg->in_area) {
-        curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
-        area_on = cc.verdict != PHF_VERDICT_CLEAR;
+        /* curve_in_area's first test from the box: the least slack of the
+         * control points is that of the box's sides (rounding is
+         * monotone), its allowance the points' and the area's magnitude. */
+        phf_real lb = phf_min(phf_min(b.x0 - map->area[0], map->area[2] - b.x1),
+                              phf_min(b.y0 - map->area[1], map->area[3] - b.y1));
+        phf_real area_mag = phf_max(phf_max(mag, phf_max(phf_fabs(map->area[0]), phf_fabs(map->area[1]))),
+                                    phf_max(phf_fabs(map->area[2]), phf_fabs(map->area[3])));
+        if (!(lb - ALLOWANCE_REL * area_mag >= margin)) {
+            curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
+            area_on = cc.verdict != PHF_VERDICT_CLEAR;
+        }
     }
     memset(cand, 0, sizeof cand);
-    slack = allowance(ctrl, n_ctrl, NULL, 0);
+    slack = ALLOWANCE_REL * mag;                        /* allowance(ctrl, n_ctrl, NULL, 0) */
     for (k = 0; k < (near ? n_near : map->n_rects); ++k) {
         const phf_rect *rc;
         i = near ? near[k] : k;
         rc = &map->rect[i];
         if (box_dismisses(&b, rc, slack, r)) continue;
         if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r) &&
-            rect_search_clear(ctrl, n_ctrl, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
+            rect_search_clear(ctrl, n_ctrl, &b, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
             continue;
         cand[i / 32] |= 1u << (i % 32);
         any = 1;
