@@ -29,17 +29,6 @@ static box2 box_union(box2 a, box2 b)
     return a;
 }
 
-/* Distance from the box to the rectangle, computed as phf_geom.c does for
- * its own box tests (the same operations, so the same bits): every
- * operation is monotone in the box, so a box inside another is never
- * found closer. */
-static phf_real box_rect_dist(const box2 *b, const phf_rect *r)
-{
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
-    return phf_sqrt(gx * gx + gy * gy);
-}
-
 static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
 {
     return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
@@ -65,6 +54,23 @@ static phf_real allowance(const box2 *b, const phf_rect *r)
     phf_real m = abs_max(abs_max(PHF_R(1.0), b->x0, b->x1), b->y0, b->y1);
     if (r) m = abs_max(abs_max(m, r->xmin, r->xmax), r->ymin, r->ymax);
     return PHF_R(1e-9) * m;
+}
+
+/* phf_geom.c's box test box_rect_dist(b, r) <= rs (the distance from the
+ * box to the rectangle, the same operations, so the same decisions; every
+ * operation is monotone in the box, so a box inside another is never
+ * found closer), without the square root where the gaps decide it: the
+ * rounded sqrt(gx^2 + gy^2) is never below the larger gap (sqrt(fl(g * g))
+ * = g while g * g does not underflow, and rounding is monotone), and is 0
+ * when both are. */
+static int box_rect_within(const box2 *b, const phf_rect *r, phf_real rs)
+{
+    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
+    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
+    phf_real g = phf_max(gx, gy);
+    if (g > rs && g > PHF_R(1e-150)) return 0;
+    if (!(g > PHF_R(0.0))) return 1;            /* rs >= 0 */
+    return phf_sqrt(gx * gx + gy * gy) <= rs;
 }
 
 /* Every segment inside the box keeps more than rs from the rectangle,
@@ -199,12 +205,12 @@ void phf_leg_screen_build(phf_leg_screen *s, const phf_threat_map *map, const ph
         tol = allowance(&b, NULL);
         b.x0 -= tol; b.y0 -= tol; b.x1 += tol; b.y1 += tol;
         s->n_rect[k] = 0;
-        /* The violation's own per-edge test is box_rect_dist(edge) <= r, and
+        /* The violation's own per-edge test is box_rect_within(edge, r), and
          * the edge's box lies inside b: a rectangle failing it for b fails
          * it for every edge (the same operations, monotone in the box).
          * Testing more rectangles than needed changes nothing. */
         for (i = 0; i < map->n_rects; ++i)
-            if (box_rect_dist(&b, &map->rect[i]) <= r) {
+            if (box_rect_within(&b, &map->rect[i], r)) {
                 s->rect[k][s->n_rect[k]++] = (short)i;
                 used[i] = 1u;
             }
@@ -231,7 +237,7 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
             phf_real pen;
             /* phf_polyline_violation's own test first, then one that
              * dismisses only pairs whose penetration is surely <= 0. */
-            if (!(box_rect_dist(&e, &map->rect[j]) <= r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
+            if (!box_rect_within(&e, &map->rect[j], r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
                 continue;
             pen = r - seg_sdist(p[i - 1], p[i], &map->rect[j]);
             if (pen > s->worst[j]) s->worst[j] = pen;
@@ -256,9 +262,10 @@ phf_real phf_leg_screen_radar(const phf_leg_screen *s, const phf_threat_map *map
     phf_real sum = PHF_R(0.0);
     int j, k;
     for (k = 2; k < s->n; ++k) all = box_union(all, box_of_2(p[k], p[k]));
-    /* Radar by radar, legs in order, as phf_map_radar_cost_polyline sums. */
+    /* Radar by radar, legs in order, as phf_map_radar_cost_polyline sums;
+     * a radar no leg's box reaches adds nothing either way. */
     for (j = 0; j < map->n_radars; ++j) {
-        if (!disc_meets_box(&map->radar[j], &all, PHF_R(0.0))) continue;
+        if (s->n_leg[j] == 0 || !disc_meets_box(&map->radar[j], &all, PHF_R(0.0))) continue;
         for (k = 0; k < s->n_leg[j]; ++k) {
             int i = s->leg[j][k];
             phf_real c = PHF_R(0.0);
