@@ -182,32 +182,50 @@ static phf_vec2 chord_vector(const phf_vec2 *p, int k)
  * |u x v| / (|u| |v| + u.v), capped at tan_max = tan((pi - 1e-3) / 2)
  * (a reversal, den = 0, gets the cap).  Stage 1 evaluates this thousands of
  * times; an atan2 per chord and a sincos per turn cost more than the rest
- * of its fitness. */
-static phf_real tangent_length(phf_vec2 u, phf_vec2 v, phf_real rho, phf_real tan_max)
+ * of its fitness.  u_norm, v_norm: phf_v2_norm(u), phf_v2_norm(v), which
+ * the caller has. */
+static phf_real tangent_length(phf_vec2 u, phf_real u_norm, phf_vec2 v, phf_real v_norm, phf_real rho,
+                               phf_real tan_max)
 {
-    phf_real num = phf_fabs(phf_v2_cross(u, v)), den = phf_v2_norm(u) * phf_v2_norm(v) + phf_v2_dot(u, v);
+    phf_real num = phf_fabs(phf_v2_cross(u, v)), den = u_norm * v_norm + phf_v2_dot(u, v);
     phf_real t = num >= tan_max * den ? tan_max : num / den;
     return TURN_ROOM * rho * t;
 }
 
-static phf_real turn_room_violation(const phf_plan_scratch *x)
+/* The norm of chord_vector(p, k), given leg k's length len =
+ * phf_v2_norm(p[k + 1] - p[k]) (the chord itself unless it is replaced). */
+static phf_real chord_norm(phf_vec2 dir, phf_vec2 d, phf_real len)
+{
+    return !(phf_fabs(d.x) > PHF_R(0.0)) && !(phf_fabs(d.y) > PHF_R(0.0)) ? phf_v2_norm(dir) : len;
+}
+
+/* len[k]: leg k's length (stage1_fitness has them); every chord and norm
+ * is made once. */
+static phf_real turn_room_violation(const phf_plan_scratch *x, const phf_real *len)
 {
     const phf_vec2 *p = x->p;
     phf_real rho = PHF_R(1.0) / x->kappa_max, v = PHF_R(0.0), need_start = PHF_R(0.0);
-    phf_vec2 prev_dir = x->start_dir;
+    phf_vec2 dir;
+    phf_real dir_norm;
     int k, n = x->n;
+    if (n < 2) return v;
+    dir = chord_vector(p, 0);
+    dir_norm = chord_norm(dir, phf_v2_sub(p[1], p[0]), len[0]);
     for (k = 0; k + 1 < n; ++k) {
-        phf_vec2 dir = chord_vector(p, k);
         phf_vec2 next_dir = (k + 2 < n) ? chord_vector(p, k + 1) : x->goal_dir;
-        phf_real len = phf_v2_norm(phf_v2_sub(p[k + 1], p[k]));
-        phf_real need_here = (k == 0) ? tangent_length(prev_dir, dir, rho, x->tan_max) : need_start;
-        phf_real need_next = tangent_length(dir, next_dir, rho, x->tan_max);
+        phf_real next_norm = (k + 2 < n) ? chord_norm(next_dir, phf_v2_sub(p[k + 2], p[k + 1]), len[k + 1])
+                                         : phf_v2_norm(next_dir);
+        phf_real need_here = (k == 0) ? tangent_length(x->start_dir, phf_v2_norm(x->start_dir), dir, dir_norm, rho,
+                                                       x->tan_max)
+                                      : need_start;
+        phf_real need_next = tangent_length(dir, dir_norm, next_dir, next_norm, rho, x->tan_max);
         /* A leg shorter than a turning radius leaves no room to change
          * heading between its ends: count it as short of room too. */
         phf_real need = phf_max(need_here + need_next, rho);
-        if (need > len) v += (need - len) / phf_max(len, PHF_R(1e-3));
+        if (need > len[k]) v += (need - len[k]) / phf_max(len[k], PHF_R(1e-3));
         need_start = need_next;
-        prev_dir = dir;
+        dir = next_dir;
+        dir_norm = next_norm;
     }
     return v;
 }
@@ -218,11 +236,11 @@ static phf_real stage1_fitness(const phf_real *lambda, int dim, void *data)
     const phf_threat_map *map = &x->sc->map;
     phf_real r = x->sc->formation.safety_radius;
     phf_violation v;
-    phf_real radar, len = PHF_R(0.0), turn;
+    phf_real radar, len = PHF_R(0.0), turn, leg[PHF_MAX_WAYPOINTS];
     int i;
     (void)dim;
     stage1_positions(x, lambda);
-    for (i = 0; i + 1 < x->n; ++i) len += phf_v2_norm(phf_v2_sub(x->p[i + 1], x->p[i]));
+    for (i = 0; i + 1 < x->n; ++i) len += leg[i] = phf_v2_norm(phf_v2_sub(x->p[i + 1], x->p[i]));
     /* phf_map_radar_cost_polyline (closed form) and phf_polyline_violation
      * of the polyline, leg by leg against the few threats near each leg
      * (the map was checked once, by phf_plan). */
@@ -231,7 +249,7 @@ static phf_real stage1_fitness(const phf_real *lambda, int dim, void *data)
     x->cost.length = len;
     x->cost.bending = PHF_R(0.0);
     x->cost.radar = radar;
-    turn = turn_room_violation(x);
+    turn = turn_room_violation(x, leg);
     x->cost.penalty = penalty_of((v.rect_total + v.area_worst) / phf_max(r, PHF_R(1e-3)) + turn,
                                  v.rect_worst > PHF_R(0.0) || v.area_worst > PHF_R(0.0) || turn > PHF_R(0.0));
     return fitness_from_cost(&x->cost, x->set);
