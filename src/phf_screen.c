@@ -111,12 +111,30 @@ static int segment_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_r
     return 0;
 }
 
+/* The line through a and b (a != b) keeps every corner of the rectangle,
+ * so the whole rectangle, on one side and at least `need` away: the cross
+ * products d x (c - a) all have one sign and square to >= need^2 |d|^2.
+ * Rounding is some ulps of the coordinates' squares, far inside the
+ * callers' allowance in need. */
+static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real need)
+{
+    phf_real dx = b.x - a.x, dy = b.y - a.y, lo, hi, c, need2 = need * need * (dx * dx + dy * dy);
+    c = dx * (r->ymin - a.y) - dy * (r->xmin - a.x); lo = hi = c;
+    c = dx * (r->ymin - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    c = dx * (r->ymax - a.y) - dy * (r->xmin - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    c = dx * (r->ymax - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    return !(need2 > PHF_R(0.0)) ? 0 : (lo > PHF_R(0.0) && lo * lo >= need2) || (hi < PHF_R(0.0) && hi * hi >= need2);
+}
+
 /* The exact measure of a-b against r can only find it closer than rs when
- * the segment comes near the rectangle: 0 when it provably does not. */
+ * the segment comes near the rectangle: 0 when it provably does not (the
+ * line through it misses the rectangle by the margin, or the segment
+ * misses the grown rectangle). */
 static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs)
 {
     box2 bx = box_of_2(a, b);
-    return !segment_misses_grown(a, b, r, rs + PHF_R(2.0) * allowance(&bx, r));
+    phf_real need = rs + PHF_R(2.0) * allowance(&bx, r);
+    return !line_misses_grown(a, b, r, need) && !segment_misses_grown(a, b, r, need);
 }
 
 /* The segment a-b surely crosses the interior of r, deeper than the
