@@ -127,14 +127,16 @@ static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real
 }
 
 /* The exact measure of a-b against r can only find it closer than rs when
- * the segment comes near the rectangle: 0 when it provably does not (the
- * line through it misses the rectangle by the margin, or the segment
- * misses the grown rectangle). */
-static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs)
+ * the segment comes near the rectangle: 0 when it provably does not (with
+ * `line`, the line through it misses the rectangle by the margin; or the
+ * segment misses the grown rectangle).  The line test pays where most
+ * pairs pass beside a rectangle (stage 1's legs), not where they cross it
+ * (the graph's blocked edges). */
+static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs, int line)
 {
     box2 bx = box_of_2(a, b);
     phf_real need = rs + PHF_R(2.0) * allowance(&bx, r);
-    return !line_misses_grown(a, b, r, need) && !segment_misses_grown(a, b, r, need);
+    return !(line && line_misses_grown(a, b, r, need)) && !segment_misses_grown(a, b, r, need);
 }
 
 /* The segment a-b surely crosses the interior of r, deeper than the
@@ -184,7 +186,7 @@ int phf_screen_segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, p
     bx = box_of_2(a, b);
     for (k = 0; k < n; ++k) {
         const phf_rect *r = &map->rect[near ? near[k] : k];
-        if (rect_far(&bx, r, rs) || !may_come_closer(a, b, r, rs)) continue;
+        if (rect_far(&bx, r, rs) || !may_come_closer(a, b, r, rs, 0)) continue;
         /* Most blocked edges cross a rectangle: no need to measure how far. */
         if (rs > PHF_R(0.0) && surely_enters(a, b, r)) return 0;
         if (seg_sdist(a, b, r) < rs) return 0;
@@ -255,7 +257,7 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
             phf_real pen;
             /* phf_polyline_violation's own test first, then one that
              * dismisses only pairs whose penetration is surely <= 0. */
-            if (!box_rect_within(&e, &map->rect[j], r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
+            if (!box_rect_within(&e, &map->rect[j], r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r, 1))
                 continue;
             pen = r - seg_sdist(p[i - 1], p[i], &map->rect[j]);
             if (pen > s->worst[j]) s->worst[j] = pen;
