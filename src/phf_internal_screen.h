@@ -7,8 +7,8 @@
  * phf_threat_map_validate() (and finite points): they are called thousands
  * of times per plan on the same map, so they do not check it again.  Each
  * gives the same answer as the public phf_geom.h function it names, while
- * dismissing by bounding boxes the rectangles and radars that cannot
- * change that answer.
+ * dismissing by bounding boxes (and, for stage 1's legs, the line through
+ * a leg) the rectangles and radars that cannot change that answer.
  *
  * Units: km, radar cost 1/km^3.
  */

@@ -1,7 +1,7 @@
 /* phf_screen.c -- threat screens for straight legs: the graph's edge tests
  * and costs, and stage 1's per-leg violation and radar cost, with the
  * rectangles and radars that cannot matter dismissed by bounding boxes
- * (see phf_internal_screen.h).  The exact measures themselves are
+ * (and by the line through a leg; see phf_internal_screen.h).  The exact measures themselves are
  * phf_geom.h's: nothing here computes a distance or a radar integral of
  * its own, so the answers are those of the public functions. */
 #include "phf_internal_screen.h"
