@@ -1,7 +1,7 @@
 /* phf_screen.c -- threat screens for straight legs: the graph's edge tests
  * and costs, and stage 1's per-leg violation and radar cost, with the
  * rectangles and radars that cannot matter dismissed by bounding boxes
- * (see phf_internal_screen.h).  The exact measures themselves are
+ * (and by the line through a leg; see phf_internal_screen.h).  The exact measures themselves are
  * phf_geom.h's: nothing here computes a distance or a radar integral of
  * its own, so the answers are those of the public functions. */
 #include "phf_internal_screen.h"
@@ -29,17 +29,6 @@ static box2 box_union(box2 a, box2 b)
     return a;
 }
 
-/* Distance from the box to the rectangle, computed as phf_geom.c does for
- * its own box tests (the same operations, so the same bits): every
- * operation is monotone in the box, so a box inside another is never
- * found closer. */
-static phf_real box_rect_dist(const box2 *b, const phf_rect *r)
-{
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
-    return phf_sqrt(gx * gx + gy * gy);
-}
-
 static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
 {
     return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
@@ -65,6 +54,23 @@ static phf_real allowance(const box2 *b, const phf_rect *r)
     phf_real m = abs_max(abs_max(PHF_R(1.0), b->x0, b->x1), b->y0, b->y1);
     if (r) m = abs_max(abs_max(m, r->xmin, r->xmax), r->ymin, r->ymax);
     return PHF_R(1e-9) * m;
+}
+
+/* phf_geom.c's box test box_rect_dist(b, r) <= rs (the distance from the
+ * box to the rectangle, the same operations, so the same decisions; every
+ * operation is monotone in the box, so a box inside another is never
+ * found closer), without the square root where the gaps decide it: the
+ * rounded sqrt(gx^2 + gy^2) is never below the larger gap (sqrt(fl(g * g))
+ * = g while g * g does not underflow, and rounding is monotone), and is 0
+ * when both are. */
+static int box_rect_within(const box2 *b, const phf_rect *r, phf_real rs)
+{
+    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
+    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
+    phf_real g = phf_max(gx, gy);
+    if (g > rs && g > PHF_R(1e-150)) return 0;
+    if (!(g > PHF_R(0.0))) return 1;            /* rs >= 0 */
+    return phf_sqrt(gx * gx + gy * gy) <= rs;
 }
 
 /* Every segment inside the box keeps more than rs from the rectangle,
@@ -105,12 +111,32 @@ static int segment_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_r
     return 0;
 }
 
+/* The line through a and b (a != b) keeps every corner of the rectangle,
+ * so the whole rectangle, on one side and at least `need` away: the cross
+ * products d x (c - a) all have one sign and square to >= need^2 |d|^2.
+ * Rounding is some ulps of the coordinates' squares, far inside the
+ * callers' allowance in need. */
+static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real need)
+{
+    phf_real dx = b.x - a.x, dy = b.y - a.y, lo, hi, c, need2 = need * need * (dx * dx + dy * dy);
+    c = dx * (r->ymin - a.y) - dy * (r->xmin - a.x); lo = hi = c;
+    c = dx * (r->ymin - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    c = dx * (r->ymax - a.y) - dy * (r->xmin - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    c = dx * (r->ymax - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
+    return !(need2 > PHF_R(0.0)) ? 0 : (lo > PHF_R(0.0) && lo * lo >= need2) || (hi < PHF_R(0.0) && hi * hi >= need2);
+}
+
 /* The exact measure of a-b against r can only find it closer than rs when
- * the segment comes near the rectangle: 0 when it provably does not. */
-static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs)
+ * the segment comes near the rectangle: 0 when it provably does not (with
+ * `line`, the line through it misses the rectangle by the margin; or the
+ * segment misses the grown rectangle).  The line test pays where most
+ * pairs pass beside a rectangle (stage 1's legs), not where they cross it
+ * (the graph's blocked edges). */
+static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs, int line)
 {
     box2 bx = box_of_2(a, b);
-    return !segment_misses_grown(a, b, r, rs + PHF_R(2.0) * allowance(&bx, r));
+    phf_real need = rs + PHF_R(2.0) * allowance(&bx, r);
+    return !(line && line_misses_grown(a, b, r, need)) && !segment_misses_grown(a, b, r, need);
 }
 
 /* The segment a-b surely crosses the interior of r, deeper than the
@@ -160,7 +186,7 @@ int phf_screen_segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, p
     bx = box_of_2(a, b);
     for (k = 0; k < n; ++k) {
         const phf_rect *r = &map->rect[near ? near[k] : k];
-        if (rect_far(&bx, r, rs) || !may_come_closer(a, b, r, rs)) continue;
+        if (rect_far(&bx, r, rs) || !may_come_closer(a, b, r, rs, 0)) continue;
         /* Most blocked edges cross a rectangle: no need to measure how far. */
         if (rs > PHF_R(0.0) && surely_enters(a, b, r)) return 0;
         if (seg_sdist(a, b, r) < rs) return 0;
@@ -199,12 +225,12 @@ void phf_leg_screen_build(phf_leg_screen *s, const phf_threat_map *map, const ph
         tol = allowance(&b, NULL);
         b.x0 -= tol; b.y0 -= tol; b.x1 += tol; b.y1 += tol;
         s->n_rect[k] = 0;
-        /* The violation's own per-edge test is box_rect_dist(edge) <= r, and
+        /* The violation's own per-edge test is box_rect_within(edge, r), and
          * the edge's box lies inside b: a rectangle failing it for b fails
          * it for every edge (the same operations, monotone in the box).
          * Testing more rectangles than needed changes nothing. */
         for (i = 0; i < map->n_rects; ++i)
-            if (box_rect_dist(&b, &map->rect[i]) <= r) {
+            if (box_rect_within(&b, &map->rect[i], r)) {
                 s->rect[k][s->n_rect[k]++] = (short)i;
                 used[i] = 1u;
             }
@@ -231,7 +257,7 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
             phf_real pen;
             /* phf_polyline_violation's own test first, then one that
              * dismisses only pairs whose penetration is surely <= 0. */
-            if (!(box_rect_dist(&e, &map->rect[j]) <= r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r))
+            if (!box_rect_within(&e, &map->rect[j], r) || !may_come_closer(p[i - 1], p[i], &map->rect[j], r, 1))
                 continue;
             pen = r - seg_sdist(p[i - 1], p[i], &map->rect[j]);
             if (pen > s->worst[j]) s->worst[j] = pen;
@@ -256,9 +282,10 @@ phf_real phf_leg_screen_radar(const phf_leg_screen *s, const phf_threat_map *map
     phf_real sum = PHF_R(0.0);
     int j, k;
     for (k = 2; k < s->n; ++k) all = box_union(all, box_of_2(p[k], p[k]));
-    /* Radar by radar, legs in order, as phf_map_radar_cost_polyline sums. */
+    /* Radar by radar, legs in order, as phf_map_radar_cost_polyline sums;
+     * a radar no leg's box reaches adds nothing either way. */
     for (j = 0; j < map->n_radars; ++j) {
-        if (!disc_meets_box(&map->radar[j], &all, PHF_R(0.0))) continue;
+        if (s->n_leg[j] == 0 || !disc_meets_box(&map->radar[j], &all, PHF_R(0.0))) continue;
         for (k = 0; k < s->n_leg[j]; ++k) {
             int i = s->leg[j][k];
             phf_real c = PHF_R(0.0);
