@@ -39,9 +39,8 @@
 #define SAMPLE_PIECES (1 << SAMPLE_LEVELS)
 
 /* A set of a segment's near radars: bit q for c->near[q] (unsigned long
- * has at least 32 bits). */
+ * has at least 32 bits; phf_config.h keeps PHF_MAX_RADARS <= 32). */
 typedef unsigned long radar_set;
-PHF_STATIC_ASSERT(PHF_MAX_RADARS <= 32, near_radars_fit_in_a_radar_set);
 
 /* Everything a sample is checked against. */
 typedef struct sample_ctx {

@@ -39,7 +39,8 @@ typedef double phf_real;
 #ifndef PHF_MAX_OBSTACLES
 #define PHF_MAX_OBSTACLES 64
 #endif
-/* Radar circles. */
+/* Radar circles, at most 32 (stage 2's sampling keeps sets of them as bit
+ * masks in an unsigned long). */
 #ifndef PHF_MAX_RADARS
 #define PHF_MAX_RADARS 32
 #endif
@@ -104,6 +105,7 @@ typedef double phf_real;
 #define PHF_STATIC_ASSERT(cond, name) typedef char phf_static_assert_##name[(cond) ? 1 : -1]
 PHF_STATIC_ASSERT(PHF_MAX_SLOTS >= 1, slots_at_least_one);
 PHF_STATIC_ASSERT(PHF_MAX_OBSTACLES >= 1 && PHF_MAX_RADARS >= 0, threats_nonnegative);
+PHF_STATIC_ASSERT(PHF_MAX_RADARS <= 32, radars_fit_in_a_bit_set);
 PHF_STATIC_ASSERT(PHF_DT_MAX_POINTS >= PHF_MAX_THREATS + 4, dt_holds_every_threat);
 PHF_STATIC_ASSERT(PHF_DT_MAX_POINTS <= 30000, dt_indices_fit_in_int);
 PHF_STATIC_ASSERT(PHF_MAX_GRAPH_VERTICES >= 4 && PHF_MAX_GRAPH_VERTICES <= 32767, graph_next_hop_fits_in_short);
