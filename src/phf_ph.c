@@ -833,6 +833,129 @@ static phf_vec2 cx_inv(phf_vec2 z)
     return phf_v2(z.x / d, -z.y / d);
 }
 
+/* Terms of the series for I_n below: at most PH_NEAR_MAXM + 1. */
+#define PH_NEAR_MAXM 12
+
+/* The least m <= PH_NEAR_MAXM with (m + 1)^2 rho^(m + 1) <= 2^-56 (the
+ * tail of a series of ratio rho whose terms grow like m^2; 2^-56 of its
+ * majorant, well inside the 128 ulp of it counted for rounding), else
+ * PH_NEAR_MAXM + 1. */
+static int near_terms(phf_real rho)
+{
+    phf_real pw = rho;
+    int m;
+    for (m = 0; m <= PH_NEAR_MAXM; ++m, pw *= rho)
+        if ((phf_real)((m + 1) * (m + 1)) * pw <= PHF_R(1.387778780781445675e-17)) break;
+    return m;
+}
+
+/* A digit beta + alpha s of the P-adic expansions below. */
+typedef struct near_digit { phf_real b, a; } near_digit;
+
+/* (p + q s)(r + u s) = (pr - y^2 qu) + (pu + qr) s + qu P: the digit (mod P)
+ * and in *carry the coefficient of P; sg = 1 for the value, -1 for the
+ * majorant (all terms added). */
+static near_digit near_mul(near_digit x, near_digit y, phf_real yy, phf_real sg, phf_real *carry)
+{
+    near_digit z;
+    z.b = x.b * y.b - sg * yy * x.a * y.a;
+    z.a = x.b * y.a + x.a * y.b;
+    if (carry) *carry = x.a * y.a;
+    return z;
+}
+
+/* h0 + h1 P + h2 P^2 = H mod P^3 (the digits of the P-adic expansion of
+ * H, see energy_near_axis), from O = D + P, D = (e0 - y^2) + e1 s:
+ * with n = |D|^2 mod P = (e0 - y^2)^2 + y^2 e1^2 and t = e1^2 / n,
+ * 1 / D = (d0 = ((e0 - y^2) - e1 s) / n) (1 + t P + t^2 P^2) and
+ * 1 / O = 1/D - P / D^2 + P^2 / D^3 mod P^3, arithmetic in R[s] / (P^3)
+ * (s^2 = P - y^2): no division by y, no truncation.  sg: 1 for the
+ * values, -1 for their majorant (absolute values throughout). */
+static void near_digits(phf_real e0, phf_real e1, phf_real yy, phf_real cy, phf_real cx, phf_real cz,
+                        phf_real sg, near_digit h[3])
+{
+    phf_real ar = e0 - yy, nn = ar * ar + yy * e1 * e1, t = e1 * e1 / nn, k2;
+    near_digit d0, s0, c0, q0, q1, q2, w0, w1;
+    if (sg < PHF_R(0.0)) ar = phf_fabs(ar);
+    d0.b = ar / nn; d0.a = (sg < PHF_R(0.0) ? phf_fabs(e1) : -e1) / nn;
+    /* 1/D^2 mod P^2 = d0^2 (1 + 2 t P): s0 + (carry + 2 t s0) P */
+    s0 = near_mul(d0, d0, yy, sg, &k2);
+    /* 1/D^3 mod P */
+    c0 = near_mul(s0, d0, yy, sg, NULL);
+    /* 1/O: q0 = d0, q1 = t d0 - (1/D^2)_0, q2 = t^2 d0 - (1/D^2)_1 + (1/D^3)_0 */
+    q0 = d0;
+    q1.b = t * d0.b - sg * s0.b; q1.a = t * d0.a - sg * s0.a;
+    w1.b = k2 + PHF_R(2.0) * t * s0.b; w1.a = PHF_R(2.0) * t * s0.a;   /* (1/D^2)_1 */
+    q2.b = t * t * d0.b - sg * w1.b + c0.b; q2.a = t * t * d0.a - sg * w1.a + c0.a;
+    /* 1/O^2 mod P^2 = 1/D^2 - 2 P / D^3: w0 + (w1 - 2 c0) P; 1/O^3 mod P = c0 */
+    w0 = s0;
+    w1.b -= sg * PHF_R(2.0) * c0.b; w1.a -= sg * PHF_R(2.0) * c0.a;
+    /* H = cx / O + cy P / O^2 + cz P^2 / O^3 */
+    h[0].b = cx * q0.b; h[0].a = cx * q0.a;
+    h[1].b = cx * q1.b + cy * w0.b; h[1].a = cx * q1.a + cy * w0.a;
+    h[2].b = cx * q2.b + cy * w1.b + cz * c0.b; h[2].a = cx * q2.a + cy * w1.a + cz * c0.a;
+}
+
+/* The part of the energy from the poles z = x + i y and conj z of a zero
+ * near the real axis outside [0, 1] (y^2 <= 0.01 d^2, d the distance of
+ * x from [0, 1]), where the partial fractions of energy_closed cancel
+ * (its terms ~ 1/y^3, the part ~ y^2 / d^5).  With P = |t - z|^2 =
+ * s^2 + y^2 (s = t - x) and O = |t - o|^2 (o the other zero), N = sigma
+ * (y / P + Im o / O), so the density is H / P^3 with H = 4 / |a|^2
+ * (y^2 / O + 2 y Im o P / O^2 + Im o^2 P^2 / O^3), regular at z.  The
+ * principal part at the pair is h0 / P^3 + h1 / P^2 + h2 / P, h_k =
+ * beta_k + alpha_k s the digits of H mod P^3 (near_digits); its integral
+ * needs K_n = int s / P^n (elementary) and I_n = int 1 / P^n, a series in
+ * y^2 / (t - x)^2 <= y^2 / d^2 of J_p = int (t - x)^-p, whose terms all
+ * have one sign.  Every step is also done on absolute values: *sa gets
+ * that majorant.  -1 if not applicable. */
+static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf_real *sa)
+{
+    phf_real yp[PH_NEAR_MAXM + 2], jp[2 * PH_NEAR_MAXM + 7];
+    phf_real x = z.x, y = z.y, yy = y * y, d = phf_max(-x, x - PHF_R(1.0)), del = x - o.x;
+    phf_real e0 = del * del + o.y * o.y, e1 = PHF_R(2.0) * del, g0, g1, sp, gp, p0, p1, lg;
+    phf_real cx = c * yy, cy = PHF_R(2.0) * c * y * o.y, cz = c * o.y * o.y;
+    phf_real in[4] = { 0 }, ina[4] = { 0 }, kn[4], kna[4], tot = PHF_R(0.0), tota = PHF_R(0.0);
+    near_digit h[3], ha[3];
+    int mi, n, i, m, k;
+    if (!(d > PHF_R(0.0)) || !(e0 > PHF_R(0.0)) || !(yy <= PHF_R(0.01) * d * d)) return -1;
+    mi = near_terms(yy / (d * d));
+    if (mi > PH_NEAR_MAXM) return -1;
+    for (i = 0, yp[0] = PHF_R(1.0); i < mi; ++i) yp[i + 1] = yp[i] * yy;
+    near_digits(e0, e1, yy, cy, cx, cz, PHF_R(1.0), h);
+    near_digits(e0, e1, yy, phf_fabs(cy), cx, cz, -PHF_R(1.0), ha);
+    /* J_p = g0 g1 S_p / (p - 1), S_p = sum_i g0^i g1^(p - 2 - i) */
+    g0 = -PHF_R(1.0) / x; g1 = PHF_R(1.0) / (PHF_R(1.0) - x);
+    sp = PHF_R(1.0); gp = PHF_R(1.0);   /* S_2, g0^0 */
+    for (i = 2; i <= 6 + 2 * mi; ++i) {
+        jp[i] = g0 * g1 * sp / (phf_real)(i - 1);
+        gp *= g0;
+        sp = gp + g1 * sp;
+    }
+    /* I_n = sum_m C(n + m - 1, m) (-y^2)^m J_(2n + 2m) */
+    for (n = 1; n <= 3; ++n)
+        for (m = 0; m <= mi; ++m) {
+            phf_real cb = (n == 1 ? PHF_R(1.0) : n == 2 ? (phf_real)(m + 1) : PHF_R(0.5) * (phf_real)((m + 1) * (m + 2)))
+                          * yp[m] * jp[2 * n + 2 * m];
+            in[n] += m % 2 ? -cb : cb;
+            ina[n] += phf_fabs(cb);
+        }
+    p1 = (PHF_R(1.0) - x) * (PHF_R(1.0) - x) + yy;
+    p0 = x * x + yy;
+    lg = phf_log(p1 / p0);
+    kn[1] = PHF_R(0.5) * lg; kna[1] = PHF_R(0.5) * (phf_fabs(lg) + PHF_R(1.0));
+    p0 = PHF_R(1.0) / p0; p1 = PHF_R(1.0) / p1;
+    kn[2] = PHF_R(0.5) * (p0 - p1); kna[2] = PHF_R(0.5) * (p0 + p1);
+    kn[3] = PHF_R(0.25) * (p0 * p0 - p1 * p1); kna[3] = PHF_R(0.25) * (p0 * p0 + p1 * p1);
+    for (k = 0; k <= 2; ++k) {
+        tot += h[k].b * in[3 - k] + h[k].a * kn[3 - k];
+        tota += ha[k].b * ina[3 - k] + ha[k].a * kna[3 - k];
+    }
+    *e = tot;
+    *sa = tota;
+    return 0;
+}
+
 /* With w = a (t - z1)(t - z2), the density on the real line is the rational
  * function 4 N^2 / sigma^3 = -(w' wb - w wb')^2 / (w wb)^3, wb(t) =
  * conj(a) (t - conj z1)(t - conj z2), with triple poles at z1, z2 and their
@@ -855,11 +978,11 @@ static phf_vec2 cx_inv(phf_vec2 z)
  * equal zeros, nearly straight curves).  -1 where it does not apply: w
  * not quadratic, a real zero (a cusp or an exactly straight piece) or one
  * much nearer the real axis than [0, 1] (below), or a non-finite value. */
-static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_abs)
+static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
     phf_vec2 a, q, c, z[2];
-    phf_real aa, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog;
-    int i;
+    phf_real aa, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog, ne[2], nsa[2];
+    int i, near[2];
     w_factor(w, &a, &q, &c);
     aa = phf_v2_dot(a, a);
     qq = phf_v2_dot(q, q);
@@ -868,16 +991,20 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
     z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), PHF_R(1.0) / aa);
     z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
     /* A zero much nearer the real axis than [0, 1] (|y| < 0.01 (|y| +
-     * dist(x, [0, 1]))): the terms then cancel beyond what the bound
-     * accepts (paper pose 4: 4121 of 4127 such segments refused), so the
+     * dist(x, [0, 1]))): the terms below then cancel beyond what the bound
+     * accepts (paper pose 4: 4121 of 4127 such segments refused), so its
+     * pair goes to energy_near_axis, or, where that does not apply, the
      * quadrature is taken at once. */
     for (i = 0; i < 2; ++i) {
         phf_real y = phf_fabs(z[i].y), dx = phf_max(phf_max(-z[i].x, z[i].x - PHF_R(1.0)), PHF_R(0.0));
-        if (!(y >= PHF_R(0.01) * (y + dx))) return -1;
+        near[i] = (all_near || !(y >= PHF_R(0.01) * (y + dx)))
+                  && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) / aa, &ne[i], &nsa[i]) == 0;
+        if (!near[i] && !(y >= PHF_R(0.01) * (y + dx))) return -1;
     }
     for (i = 0; i < 2; ++i) {
         phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
         phf_real t3, t2, th, nA, ns, nu, nv, nk, nr;
+        if (near[i]) continue;
         if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
         A = cx_inv(phf_v2_sub(p, o));
         v = cx_inv(phf_v2(p.x - o.x, p.y + o.y));
@@ -905,15 +1032,32 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
         re_c1[i] = c1.x;
         lq[i] = phf_v2_dot(pq, pq) / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
     }
-    /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
-    lg = phf_log(lq[0] / lq[1]);
-    tlog = PHF_R(0.5) * (re_c1[0] - re_c1[1]) * lg;
-    sa += PHF_R(0.25) * (c1n[0] + c1n[1]) * phf_fabs(lg);
+    if (!near[0] && !near[1]) {
+        /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
+        lg = phf_log(lq[0] / lq[1]);
+        tlog = PHF_R(0.5) * (re_c1[0] - re_c1[1]) * lg;
+        sa += PHF_R(0.25) * (c1n[0] + c1n[1]) * phf_fabs(lg);
+    } else {
+        /* a pair near the axis has its own logarithm (in energy_near_axis) */
+        for (i = 0, tlog = PHF_R(0.0); i < 2; ++i)
+            if (!near[i]) {
+                lg = phf_log(lq[i]);
+                tlog += re_c1[i] * lg;
+                sa += PHF_R(0.5) * c1n[i] * (phf_fabs(lg) + PHF_R(1.0));   /* lq's own rounding */
+            }
+    }
     *energy = PHF_R(2.0) * total + tlog;
     /* The zeros themselves carry rounding errors of a few ulp of |z| + 1
      * in their imaginary parts, to which a pole close to [0, 1] makes the
-     * energy (~ 1/|y|^5) sensitive: that term, with a factor to spare. */
+     * energy (~ 1/|y|^5) sensitive: that term, with a factor to spare.  A
+     * pair near the axis outside [0, 1] is as sensitive, relatively, as
+     * its y (N has the term y / P: a nearly linear preimage's near zero
+     * showed 1 / d too little).  The pair's majorant counts 128 ulp (8 x
+     * 16: the series' chains of products and sums are a few dozen
+     * operations deep). */
     sa = PHF_R(2.0) * sa;
+    for (i = 0; i < 2; ++i)
+        if (near[i]) { *energy += ne[i]; sa += PHF_R(8.0) * nsa[i]; }
     for (i = 0; i < 2; ++i)
         sa += PHF_R(64.0) * phf_fabs(*energy) * (PHF_R(1.0) + cx_n1(z[i])) / phf_fabs(z[i].y);
     *sum_abs = sa;
@@ -934,12 +1078,30 @@ static int energy_closed(const phf_vec2 w[3], phf_real *energy, phf_real *sum_ab
  * planner's rtol 1e-5. */
 #define PH_CLOSED_RTOL PHF_R(1e-7)
 
+/* energy_closed with the series only where the partial fractions are sure
+ * to cancel; if its bound then exceeds tol (E + floor_e), once more with
+ * the series for every pair that admits it (it costs more than the
+ * partial fractions, and most pairs it admits do not need it).  The
+ * smaller bound wins. */
+static int energy_closed_best(const phf_vec2 w[3], phf_real tol, phf_real floor_e, phf_real *e, phf_real *sa)
+{
+    phf_real e2, sa2;
+    int r = energy_closed(w, 0, e, sa);
+    if (r == 0 && *e >= PHF_R(0.0) && PH_CLOSED_ERR * *sa <= tol * (*e + floor_e)) return 0;
+    if (energy_closed(w, 1, &e2, &sa2) != 0 || (r == 0 && !(sa2 < *sa))) return r;
+    *e = e2;
+    *sa = sa2;
+    return 0;
+}
+
 phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err)
 {
     phf_real e, sa;
     if (!seg || !energy || !err) return PHF_E_NULL;
     if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2])) return PHF_E_NONFINITE;
-    if (energy_closed(seg->w, &e, &sa) != 0) return PHF_E_DEGENERATE;
+    if (energy_closed_best(seg->w, PH_CLOSED_RTOL, seg->length > PHF_R(0.0) ? PHF_R(1e-8) / seg->length : PHF_R(0.0),
+                           &e, &sa) != 0)
+        return PHF_E_DEGENERATE;
     *energy = e;
     *err = PH_CLOSED_ERR * sa;
     return PHF_OK;
@@ -950,11 +1112,12 @@ phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, p
 phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
                                      phf_ph5_energy_scratch *scratch)
 {
-    phf_real e, sa, floor_e;
+    phf_real e, sa, floor_e, tol;
     phf_status st;
     if ((st = energy_args(seg, rtol, energy, scratch, &floor_e)) != PHF_OK) return st;
-    if (energy_closed(seg->w, &e, &sa) == 0 && e >= PHF_R(0.0)
-        && PH_CLOSED_ERR * sa <= phf_min(rtol, PH_CLOSED_RTOL) * (e + floor_e)) {
+    tol = phf_min(rtol, PH_CLOSED_RTOL);
+    if (energy_closed_best(seg->w, tol, floor_e, &e, &sa) == 0 && e >= PHF_R(0.0)
+        && PH_CLOSED_ERR * sa <= tol * (e + floor_e)) {
         *energy = e;
         if (err) *err = PH_CLOSED_ERR * sa;
         return PHF_OK;

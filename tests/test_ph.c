@@ -871,6 +871,36 @@ START_TEST(bending_energy_closed_form_error_bound_is_truthful)
 }
 END_TEST
 
+/* Zeros near the real axis outside [0, 1] (y / d from 1e-6 to 0.1, the
+ * planner's usual case, which used to go to the quadrature): the closed
+ * form's expansion for such a pair (energy_near_axis) is taken, its bound
+ * covers the difference to the quadrature at rtol 1e-13, and it is within
+ * 1e-7 of it (the acceptance; typically ~1e-12, the worst seen 1.6e-9
+ * where the bound was near 1e-7 for the partial fractions of the other
+ * pair). */
+START_TEST(bending_energy_closed_form_near_the_axis)
+{
+    static phf_ph5_energy_scratch sc;
+    phf_rng r;
+    int n, taken = 0;
+    phf_rng_seed(&r, 99u, 5u);
+    for (n = 0; n < 3000; ++n) {
+        double sg = test_uniform(&r, 0.0, 1.0) < 0.5 ? -1.0 : 1.0, ph = test_uniform(&r, -PHF_PI, PHF_PI);
+        double d1 = pow(10.0, test_uniform(&r, -2.0, 0.0)), d2 = pow(10.0, test_uniform(&r, -2.0, 0.0));
+        double x1 = -d1, x2 = 1.0 + d2, y1 = sg * d1 * pow(10.0, test_uniform(&r, -6.0, -1.0));
+        double y2 = n % 2 ? -sg * d2 * pow(10.0, test_uniform(&r, -6.0, -1.0)) : test_uniform(&r, -1.5, 1.5);
+        phf_ph5 seg = from_zeros(phf_v2(cos(ph), sin(ph)), phf_v2(x1, y1), phf_v2(x2, y2));
+        double ec, er, eq, eqe, fl = 1e-8 / seg.length;
+        if (phf_ph5_bending_energy_quad_ws(&seg, 1e-13, &eq, &eqe, &sc) != PHF_OK) continue;
+        if (phf_ph5_bending_energy_closed(&seg, &ec, &er) != PHF_OK || !(er <= 1e-7 * (ec + fl))) continue;
+        ++taken;
+        ck_assert_msg(fabs(ec - eq) <= 1e-7 * (eq + fl), "n %d: closed %.17g quad %.17g", n, ec, eq);
+        ck_assert_msg(fabs(ec - eq) <= er + eqe, "n %d: closed %.17g quad %.17g bound %g", n, ec, eq, er);
+    }
+    ck_assert_int_gt(taken, 1500);   /* 1790: the rest has y too small for the zeros' rounding */
+}
+END_TEST
+
 START_TEST(split_halves_reproduce_the_curve)
 {
     phf_rng r;
@@ -1046,6 +1076,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, bending_energy_of_a_sharp_peak_is_exact);
     tcase_add_test(tc, bending_energy_closed_form_matches_the_quadrature);
     tcase_add_test(tc, bending_energy_closed_form_error_bound_is_truthful);
+    tcase_add_test(tc, bending_energy_closed_form_near_the_axis);
     tcase_add_test(tc, split_halves_reproduce_the_curve);
     tcase_add_test(tc, eval_at_length_samples_by_arc_length);
     tcase_add_test(tc, bad_inputs_give_statuses);

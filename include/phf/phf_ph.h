@@ -185,7 +185,11 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * First in closed form: with w = a (t - z1)(t - z2) the density is a
  * rational function with triple poles at z1, z2 and their conjugates;
  * its partial fractions (coefficients in the reciprocal distances of the
- * zeros only) integrate to rational terms, two atan2 and one logarithm.
+ * zeros only) integrate to rational terms, two atan2 and one logarithm;
+ * the pair of poles of a zero near the real axis outside [0, 1] (where
+ * those terms cancel) instead by its expansion in powers of P = |t - z|^2
+ * from the Taylor series at the real point Re z (series in y^2 / R^2 and
+ * y^2 / d^2 <= 0.01, no division by y; its own logarithm).
  * Its error bound (16 ulp of the sum of the moduli its terms are made of,
  * plus the sensitivity to the zeros' rounding) is used as *err, and the
  * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
