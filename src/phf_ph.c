@@ -829,8 +829,8 @@ static phf_real cx_n1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
 
 static phf_vec2 cx_inv(phf_vec2 z)
 {
-    phf_real d = phf_v2_dot(z, z);
-    return phf_v2(z.x / d, -z.y / d);
+    phf_real d = PHF_R(1.0) / phf_v2_dot(z, z);   /* one division, not two */
+    return phf_v2(z.x * d, -z.y * d);
 }
 
 /* Terms of the series for I_n below: at most PH_NEAR_MAXM + 1. */
@@ -981,14 +981,15 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
 static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
     phf_vec2 a, q, c, z[2];
-    phf_real aa, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog, ne[2], nsa[2];
+    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog, ne[2], nsa[2];
     int i, near[2];
     w_factor(w, &a, &q, &c);
     aa = phf_v2_dot(a, a);
     qq = phf_v2_dot(q, q);
     if (!(aa > PHF_R(0.0)) || !(qq > PHF_R(0.0))) return -1;
+    ia = PHF_R(1.0) / aa;
     /* the zeros as in w_zeros: q / a and c / q */
-    z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), PHF_R(1.0) / aa);
+    z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), ia);
     z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
     /* A zero much nearer the real axis than [0, 1] (|y| < 0.01 (|y| +
      * dist(x, [0, 1]))): the terms below then cancel beyond what the bound
@@ -998,29 +999,32 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
     for (i = 0; i < 2; ++i) {
         phf_real y = phf_fabs(z[i].y), dx = phf_max(phf_max(-z[i].x, z[i].x - PHF_R(1.0)), PHF_R(0.0));
         near[i] = (all_near || !(y >= PHF_R(0.01) * (y + dx)))
-                  && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) / aa, &ne[i], &nsa[i]) == 0;
+                  && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) * ia, &ne[i], &nsa[i]) == 0;
         if (!near[i] && !(y >= PHF_R(0.01) * (y + dx))) return -1;
     }
     for (i = 0; i < 2; ++i) {
         phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
-        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr;
+        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp;
         if (near[i]) continue;
         if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
         A = cx_inv(phf_v2_sub(p, o));
         v = cx_inv(phf_v2(p.x - o.x, p.y + o.y));
-        u = phf_v2(PHF_R(0.0), PHF_R(-0.5) / p.y);
-        uv = phf_cx_mul(u, v);
-        k = phf_v2_scale(phf_cx_mul(A, uv), PHF_R(1.0) / aa);
-        s = phf_v2_add(u, v);
+        mu = PHF_R(-0.5) / p.y;                     /* u = i mu: its products by hand */
+        u = phf_v2(PHF_R(0.0), mu);
+        uv = phf_v2(-mu * v.y, mu * v.x);
+        k = phf_v2_scale(phf_cx_mul(A, uv), ia);
+        s = phf_v2(v.x, v.y + mu);
         c2 = phf_cx_mul(phf_v2_sub(A, phf_v2_scale(s, PHF_R(3.0))), k);      /* -c2 */
         c1 = phf_v2_add(phf_v2_scale(phf_cx_mul(A, A), PHF_R(2.0)), phf_cx_mul(A, s));
-        c1 = phf_v2_sub(c1, phf_v2_scale(phf_v2_add(phf_cx_mul(u, u), phf_cx_mul(v, v)), PHF_R(6.0)));
+        c1 = phf_v2_sub(c1, phf_v2_scale(phf_v2_sub(phf_cx_mul(v, v), phf_v2(mu * mu, PHF_R(0.0))), PHF_R(6.0)));
         c1 = phf_cx_mul(phf_v2_sub(c1, phf_v2_scale(uv, PHF_R(7.0))), k);
-        r = cx_inv(phf_cx_mul(p, phf_v2(PHF_R(1.0) - p.x, -p.y)));
+        pq = phf_cx_mul(phf_v2(p.x - PHF_R(1.0), p.y), phf_v2(p.x, -p.y)); /* (p - 1) conj p */
+        pp = phf_v2_dot(pq, pq);                   /* |p (1 - p)|^2 as well */
+        r = phf_cx_mul(phf_v2(p.x, -p.y), phf_v2(PHF_R(1.0) - p.x, p.y));  /* 1 / (p (1 - p)) */
+        r = phf_v2_scale(r, PHF_R(1.0) / pp);
         rs = phf_cx_mul(phf_v2(PHF_R(2.0) * p.x - PHF_R(1.0), PHF_R(2.0) * p.y), r);
         t3 = PHF_R(0.5) * phf_cx_mul(k, phf_cx_mul(r, rs)).x;                /* -c3/2 = k/2 */
         t2 = phf_cx_mul(c2, r).x;
-        pq = phf_cx_mul(phf_v2(p.x - PHF_R(1.0), p.y), phf_v2(p.x, -p.y)); /* (p - 1) conj p */
         th = phf_atan2(pq.y, pq.x);
         total += t3 + t2 - c1.y * th;
         /* The rounding of each term is relative to the moduli of the
@@ -1030,7 +1034,7 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
         c1n[i] = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
         sa += nk * nr * (PHF_R(0.5) * cx_n1(rs) + nA + PHF_R(3.0) * ns) + c1n[i] * phf_fabs(th);
         re_c1[i] = c1.x;
-        lq[i] = phf_v2_dot(pq, pq) / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
+        lq[i] = pp / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
     }
     if (!near[0] && !near[1]) {
         /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
