@@ -16,11 +16,12 @@ PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_rea
 
 /* The two methods behind it, for the tests.  The closed form (partial
  * fractions over the zeros of w, see src/phf_ph.c): *energy and *err, a
- * bound of its rounding error (16 ulp of the sum of its terms' moduli plus
- * the zeros' own rounding; truthful where it is below 1e-6 relative);
- * PHF_E_DEGENERATE where it does not apply (w not quadratic, a zero of w
- * on the real axis, or much nearer it than [0, 1] without the series of
- * energy_near_axis applying, overflow).  The adaptive
+ * bound of its rounding error (16 ulp of the sum of its terms' moduli, 128
+ * ulp of the majorant of a pair near the axis, plus the zeros' own
+ * rounding; truthful where it is below 1e-6 relative); PHF_E_DEGENERATE
+ * where it does not apply (w not quadratic, a zero of w on the real axis,
+ * or much nearer it than [0, 1] without the series of energy_near_axis
+ * applying, overflow).  The adaptive
  * Gauss-Kronrod quadrature: the contract of phf_ph5_bending_energy. */
 PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err);
 PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy,

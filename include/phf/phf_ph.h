@@ -186,18 +186,19 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * rational function with triple poles at z1, z2 and their conjugates;
  * its partial fractions (coefficients in the reciprocal distances of the
  * zeros only) integrate to rational terms, two atan2 and one logarithm;
- * the pair of poles of a zero near the real axis outside [0, 1] (where
- * those terms cancel) instead by its expansion in powers of P = |t - z|^2
- * from the Taylor series at the real point Re z (series in y^2 / R^2 and
- * y^2 / d^2 <= 0.01, no division by y; its own logarithm).
+ * the pair of poles of a zero x + i y near the real axis outside [0, 1]
+ * (where those terms cancel, ~ 1/y^3 against a part ~ y^2 / d^5) instead
+ * by its principal part in powers of P = |t - z|^2, exact by arithmetic
+ * modulo P^3 (no division by y), integrated with a one-signed series in
+ * y^2 / (t - x)^2 <= 0.01 and its own logarithm.
  * Its error bound (16 ulp of the sum of the moduli its terms are made of,
  * plus the sensitivity to the zeros' rounding) is used as *err, and the
  * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
  * 1e-8 / length) (measured error below 1e-7 relative wherever tested,
- * at most 2.1e-8 on nearly straight segments, tests/test_ph.c).  Where it cancels (a zero
- * much nearer the real axis than [0, 1], nearly equal zeros, nearly
- * straight curves), or does not apply (w linear, a real zero), the
- * adaptive quadrature:
+ * at most 2.1e-8 on nearly straight segments, tests/test_ph.c).  Where it
+ * still cancels (nearly equal zeros, nearly straight curves, a zero very
+ * near the axis too close to the other zero's own cancellation), or does
+ * not apply (w linear, a real zero), the adaptive quadrature:
  * the integrand's poles are the complex zeros x + i y of w (where sharp
  * curvature peaks sit), known in closed form; [0, 1] is first cut into
  * panels graded geometrically (ratio 3) towards each x, the finest of
