@@ -907,13 +907,16 @@ static void near_digits(phf_real e0, phf_real e1, phf_real yy, phf_real cy, phf_
  * beta_k + alpha_k s the digits of H mod P^3 (near_digits); its integral
  * needs K_n = int s / P^n (elementary) and I_n = int 1 / P^n, a series in
  * y^2 / (t - x)^2 <= y^2 / d^2 of J_p = int (t - x)^-p, whose terms all
- * have one sign.  Every step is also done on absolute values: *sa gets
- * that majorant.  -1 if not applicable. */
-static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf_real *sa)
+ * have one sign; alpha_2 K_1 = alpha_2 ln(P(1) / P(0)) / 2 is left to
+ * energy_closed, which joins the two pairs' logarithms (*al = alpha_2,
+ * *ala its majorant, *lr = P(1) / P(0)).  Every step is also done on
+ * absolute values: *sa gets that majorant.  -1 if not applicable. */
+static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf_real *sa,
+                            phf_real *al, phf_real *ala, phf_real *lr)
 {
     phf_real yp[PH_NEAR_MAXM + 2], jp[2 * PH_NEAR_MAXM + 7];
     phf_real x = z.x, y = z.y, yy = y * y, d = phf_max(-x, x - PHF_R(1.0)), del = x - o.x;
-    phf_real e0 = del * del + o.y * o.y, e1 = PHF_R(2.0) * del, g0, g1, sp, gp, p0, p1, lg;
+    phf_real e0 = del * del + o.y * o.y, e1 = PHF_R(2.0) * del, g0, g1, sp, gp, p0, p1;
     phf_real cx = c * yy, cy = PHF_R(2.0) * c * y * o.y, cz = c * o.y * o.y;
     phf_real in[4] = { 0 }, ina[4] = { 0 }, kn[4], kna[4], tot = PHF_R(0.0), tota = PHF_R(0.0);
     near_digit h[3], ha[3];
@@ -942,17 +945,18 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
         }
     p1 = (PHF_R(1.0) - x) * (PHF_R(1.0) - x) + yy;
     p0 = x * x + yy;
-    lg = phf_log(p1 / p0);
-    kn[1] = PHF_R(0.5) * lg; kna[1] = PHF_R(0.5) * (phf_fabs(lg) + PHF_R(1.0));
+    *lr = p1 / p0;
     p0 = PHF_R(1.0) / p0; p1 = PHF_R(1.0) / p1;
     kn[2] = PHF_R(0.5) * (p0 - p1); kna[2] = PHF_R(0.5) * (p0 + p1);
     kn[3] = PHF_R(0.25) * (p0 * p0 - p1 * p1); kna[3] = PHF_R(0.25) * (p0 * p0 + p1 * p1);
-    for (k = 0; k <= 2; ++k) {
+    for (k = 0; k < 2; ++k) {
         tot += h[k].b * in[3 - k] + h[k].a * kn[3 - k];
         tota += ha[k].b * ina[3 - k] + ha[k].a * kna[3 - k];
     }
-    *e = tot;
-    *sa = tota;
+    *e = tot + h[2].b * in[1];
+    *sa = tota + ha[2].b * ina[1];
+    *al = h[2].a;      /* alpha_2 K_1 = alpha_2 ln(P(1) / P(0)) / 2 is the caller's */
+    *ala = ha[2].a;
     return 0;
 }
 
@@ -981,7 +985,7 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
 static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
     phf_vec2 a, q, c, z[2];
-    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), re_c1[2], c1n[2], lq[2], lg, tlog, ne[2], nsa[2];
+    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2];
     int i, near[2];
     w_factor(w, &a, &q, &c);
     aa = phf_v2_dot(a, a);
@@ -999,12 +1003,12 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
     for (i = 0; i < 2; ++i) {
         phf_real y = phf_fabs(z[i].y), dx = phf_max(phf_max(-z[i].x, z[i].x - PHF_R(1.0)), PHF_R(0.0));
         near[i] = (all_near || !(y >= PHF_R(0.01) * (y + dx)))
-                  && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) * ia, &ne[i], &nsa[i]) == 0;
+                  && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) * ia, &ne[i], &nsa[i], &kap[i], &kapa[i], &lq[i]) == 0;
         if (!near[i] && !(y >= PHF_R(0.01) * (y + dx))) return -1;
     }
     for (i = 0; i < 2; ++i) {
         phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
-        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp;
+        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp, nc1;
         if (near[i]) continue;
         if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
         A = cx_inv(phf_v2_sub(p, o));
@@ -1031,25 +1035,20 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
          * complex numbers it is made of, not to its real part (a large
          * product may have a small real part): |.|_1 bounds of those. */
         nA = cx_n1(A); ns = cx_n1(s); nu = cx_n1(u); nv = cx_n1(v); nk = cx_n1(k); nr = cx_n1(r);
-        c1n[i] = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
-        sa += nk * nr * (PHF_R(0.5) * cx_n1(rs) + nA + PHF_R(3.0) * ns) + c1n[i] * phf_fabs(th);
-        re_c1[i] = c1.x;
+        nc1 = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
+        sa += nk * nr * (PHF_R(0.5) * cx_n1(rs) + nA + PHF_R(3.0) * ns) + nc1 * phf_fabs(th);
+        kap[i] = PHF_R(2.0) * c1.x;        /* the pair's coefficient of s / P */
+        kapa[i] = PHF_R(2.0) * nc1;
         lq[i] = pp / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
     }
-    if (!near[0] && !near[1]) {
-        /* 2 (Re c1(z1) ln|q1| + Re c1(z2) ln|q2|), with Re c1(z2) = -Re c1(z1). */
-        lg = phf_log(lq[0] / lq[1]);
-        tlog = PHF_R(0.5) * (re_c1[0] - re_c1[1]) * lg;
-        sa += PHF_R(0.25) * (c1n[0] + c1n[1]) * phf_fabs(lg);
-    } else {
-        /* a pair near the axis has its own logarithm (in energy_near_axis) */
-        for (i = 0, tlog = PHF_R(0.0); i < 2; ++i)
-            if (!near[i]) {
-                lg = phf_log(lq[i]);
-                tlog += re_c1[i] * lg;
-                sa += PHF_R(0.5) * c1n[i] * (phf_fabs(lg) + PHF_R(1.0));   /* lq's own rounding */
-            }
-    }
+    /* The coefficients kap of s / P of the two pairs (2 Re c1 from the
+     * partial fractions, alpha_2 from energy_near_axis) cancel, as the
+     * density decays like t^-8: kap0 ln r0 / 2 + kap1 ln r1 / 2 with r =
+     * P(1) / P(0) = |(p - 1) / p|^2 is one logarithm.  Its bound: the
+     * coefficients' moduli (a near pair's majorant counting 8 times, as
+     * below) times |ln| plus r's own rounding. */
+    lg = phf_log(lq[0] / lq[1]);
+    tlog = PHF_R(0.25) * (kap[0] - kap[1]) * lg;
     *energy = PHF_R(2.0) * total + tlog;
     /* The zeros themselves carry rounding errors of a few ulp of |z| + 1
      * in their imaginary parts, to which a pole close to [0, 1] makes the
@@ -1061,7 +1060,8 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
      * operations deep). */
     sa = PHF_R(2.0) * sa;
     for (i = 0; i < 2; ++i)
-        if (near[i]) { *energy += ne[i]; sa += PHF_R(8.0) * nsa[i]; }
+        if (near[i]) { *energy += ne[i]; sa += PHF_R(8.0) * nsa[i]; kapa[i] *= PHF_R(8.0); }
+    sa += PHF_R(0.25) * (kapa[0] + kapa[1]) * (phf_fabs(lg) + PHF_R(1.0));
     for (i = 0; i < 2; ++i)
         sa += PHF_R(64.0) * phf_fabs(*energy) * (PHF_R(1.0) + cx_n1(z[i])) / phf_fabs(z[i].y);
     *sum_abs = sa;

@@ -190,7 +190,7 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * (where those terms cancel, ~ 1/y^3 against a part ~ y^2 / d^5) instead
  * by its principal part in powers of P = |t - z|^2, exact by arithmetic
  * modulo P^3 (no division by y), integrated with a one-signed series in
- * y^2 / (t - x)^2 <= 0.01 and its own logarithm.
+ * y^2 / (t - x)^2 <= 0.01 (its logarithm joined with the other pair's).
  * Its error bound (16 ulp of the sum of the moduli its terms are made of,
  * plus the sensitivity to the zeros' rounding) is used as *err, and the
  * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
