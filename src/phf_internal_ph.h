@@ -31,6 +31,20 @@ PHF_WARN_UNUSED phf_status phf_ph5_hermite_ws(phf_vec2 p0, phf_real theta0, phf_
                                               phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
                                               phf_ph5_energy_scratch *scratch);
 
+/* A Hermite end, shared by the two segments that meet at a waypoint:
+ * end[0] = d = m e^{i theta} (the tangent r'), end[1] its principal
+ * square root (real part >= 0), from one sincos of theta / 2.  theta and m
+ * as phf_ph5_hermite takes them (not checked here). */
+void phf_ph5_hermite_end(phf_real theta, phf_real m, phf_vec2 end[2]);
+
+/* phf_ph5_hermite_ws with the ends already made by phf_ph5_hermite_end
+ * from (theta0, m0) and (theta1, m1) (still passed, for the checks): the
+ * same status and, bit for bit, the same segment. */
+PHF_WARN_UNUSED phf_status phf_ph5_hermite_ends_ws(phf_vec2 p0, phf_real theta0, phf_real m0,
+                                                   const phf_vec2 end0[2], phf_vec2 p1, phf_real theta1,
+                                                   phf_real m1, const phf_vec2 end1[2], phf_ph5 *out,
+                                                   phf_ph5_energy_scratch *scratch);
+
 /* phf_ph5_eval_frame without the position (pos set to 0), the tangent only
  * when with_tangent (else 0 except at a cusp), and without argument checks
  * (t in [0, 1], seg valid): for samples that need only sigma, kappa,

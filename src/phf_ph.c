@@ -45,14 +45,20 @@ static int line_rotation(phf_vec2 alpha, phf_vec2 beta, phf_real ta, phf_real tb
  * centre quarter_i pi/4, so the sum is within pi/2 of (quarter_1 +
  * quarter_2) pi/4, while the other representatives are 3 pi/2 or more
  * away: the one within pi of it is the change (rounding moves either by
- * far less than the pi/2 of slack). */
-static phf_real product_arg_change(phf_vec2 z1, int q1, phf_vec2 z2, int q2)
+ * far less than the pi/2 of slack).  arg_near picks that representative
+ * of d (an angle modulo 2 pi) near the centre of quarters pi/4. */
+static phf_real arg_near(phf_real d, int quarters)
 {
-    phf_vec2 z = phf_cx_mul(z1, z2);
-    phf_real d = phf_atan2(z.y, z.x), centre = (phf_real)(q1 + q2) * (PHF_PI / PHF_R(4.0));
+    phf_real centre = (phf_real)quarters * (PHF_PI / PHF_R(4.0));
     if (d - centre > PHF_PI) d -= PHF_TWO_PI;
     else if (d - centre < -PHF_PI) d += PHF_TWO_PI;
     return d;
+}
+
+static phf_real product_arg_change(phf_vec2 z1, int q1, phf_vec2 z2, int q2)
+{
+    phf_vec2 z = phf_cx_mul(z1, z2);
+    return arg_near(phf_atan2(z.y, z.x), q1 + q2);
 }
 
 /* ---- Bernstein polynomials ----------------------------------------------- */
@@ -119,7 +125,14 @@ static void knum_of(phf_vec2 w0, phf_vec2 w1, phf_vec2 w2, phf_real kn[3])
     kn[2] = PHF_R(2.0) * phf_v2_cross(w1, w2);
 }
 
-static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real *turning);
+static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real arg02, phf_real *turning);
+
+/* arg(conj(w0) w2) in (-pi, pi]: the change of arg w over [0, 1] modulo 2 pi. */
+static phf_real arg_of_ends(const phf_vec2 w[3])
+{
+    return phf_atan2(phf_v2_cross(w[0], w[2]), phf_v2_dot(w[0], w[2]));
+}
+
 
 phf_status phf_ph5_from_preimage(phf_vec2 p0, phf_vec2 w0, phf_vec2 w1, phf_vec2 w2, phf_ph5 *out)
 {
@@ -173,41 +186,64 @@ static phf_status hermite_check(phf_vec2 p0, phf_real theta0, phf_real m0,
 }
 
 /* What the four candidates have in common; root[i] is the square root of
- * the discriminant for w2 = +-sqrt(d1) (i = 0, 1), shared by roots + and -. */
+ * the discriminant for w2 = +-sqrt(d1) (i = 0, 1), shared by roots + and -
+ * (hermite_pick takes it only for a pair it examines). */
 typedef struct hermite_base {
     phf_vec2 p0, p1, w0, sq1, base, root[2];
 } hermite_base;
 
+/* A Hermite end (phf_internal_ph.h): end[0] = d = m e^{i theta}, end[1]
+ * its principal square root.  (sqrt(m) e^{i theta / 2} would save the
+ * complex root, but its w0 and w2 are exactly parallel on straight data,
+ * where a candidate that stops dead on the way then ties the straight
+ * one on rounding noise; the ends are made once per waypoint anyway.) */
+void phf_ph5_hermite_end(phf_real theta, phf_real m, phf_vec2 end[2])
+{
+    phf_real s, c;
+    phf_sincos(theta, &s, &c);
+    end[0] = phf_v2(m * c, m * s);
+    end[1] = phf_cx_sqrt(end[0]);
+}
+
+/* The common part from the ends (checked data). */
+static void hermite_join(phf_vec2 p0, const phf_vec2 e0[2], phf_vec2 p1, const phf_vec2 e1[2], hermite_base *h)
+{
+    phf_vec2 dp = phf_v2_sub(p1, p0);
+    h->p0 = p0;
+    h->p1 = p1;
+    h->w0 = e0[1];
+    h->sq1 = e1[1];
+    /* 120 dp - 15 (d0 + d1), the part of the discriminant common to all. */
+    h->base = phf_v2_sub(phf_v2_scale(dp, PHF_R(120.0)), phf_v2_scale(phf_v2_add(e0[0], e1[0]), PHF_R(15.0)));
+}
+
+/* w2 of pair i, and that pair's discriminant base + 10 w0 w2. */
+static phf_vec2 hermite_w2(const hermite_base *h, int i)
+{
+    return i == 0 ? h->sq1 : phf_v2_scale(h->sq1, PHF_R(-1.0));
+}
+
+static phf_vec2 hermite_disc(const hermite_base *h, int i)
+{
+    return phf_v2_add(h->base, phf_v2_scale(phf_cx_mul(h->w0, hermite_w2(h, i)), PHF_R(10.0)));
+}
+
 static phf_status hermite_setup(phf_vec2 p0, phf_real theta0, phf_real m0,
                                 phf_vec2 p1, phf_real theta1, phf_real m1, hermite_base *h)
 {
-    phf_vec2 d0, d1, dp;
-    phf_real s, c;
-    int i;
+    phf_vec2 e0[2], e1[2];
     phf_status st = hermite_check(p0, theta0, m0, p1, theta1, m1);
     if (st != PHF_OK) return st;
-    phf_sincos(theta0, &s, &c);
-    d0 = phf_v2(m0 * c, m0 * s);
-    phf_sincos(theta1, &s, &c);
-    d1 = phf_v2(m1 * c, m1 * s);
-    h->p0 = p0;
-    h->p1 = p1;
-    h->w0 = phf_cx_sqrt(d0);
-    h->sq1 = phf_cx_sqrt(d1);
-    dp = phf_v2_sub(p1, p0);
-    /* 120 dp - 15 (d0 + d1), the part of the discriminant common to all. */
-    h->base = phf_v2_sub(phf_v2_scale(dp, PHF_R(120.0)), phf_v2_scale(phf_v2_add(d0, d1), PHF_R(15.0)));
-    for (i = 0; i < 2; ++i) {
-        phf_vec2 w2 = i == 0 ? h->sq1 : phf_v2_scale(h->sq1, PHF_R(-1.0));
-        h->root[i] = phf_cx_sqrt(phf_v2_add(h->base, phf_v2_scale(phf_cx_mul(h->w0, w2), PHF_R(10.0))));
-    }
+    phf_ph5_hermite_end(theta0, m0, e0);
+    phf_ph5_hermite_end(theta1, m1, e1);
+    hermite_join(p0, e0, p1, e1, h);
     return PHF_OK;
 }
 
 /* Preimage w of candidate k = 2 i + j: w2 = +-sqrt(d1) (i), root +- (j). */
 static void hermite_w(const hermite_base *h, int k, phf_vec2 w[3])
 {
-    phf_vec2 w2 = k < 2 ? h->sq1 : phf_v2_scale(h->sq1, PHF_R(-1.0));
+    phf_vec2 w2 = hermite_w2(h, k / 2);
     phf_vec2 root = h->root[k / 2];
     phf_vec2 mid = phf_v2_scale(phf_v2_add(h->w0, w2), PHF_R(-3.0));
     w[0] = h->w0;
@@ -237,6 +273,9 @@ phf_status phf_ph5_hermite_candidates(phf_vec2 p0, phf_real theta0, phf_real m0,
     int k;
     if (!out) return PHF_E_NULL;
     st = hermite_setup(p0, theta0, m0, p1, theta1, m1, &h);
+    if (st != PHF_OK) return st;
+    h.root[0] = phf_cx_sqrt(hermite_disc(&h, 0));
+    h.root[1] = phf_cx_sqrt(hermite_disc(&h, 1));
     for (k = 0; k < 4 && st == PHF_OK; ++k) st = hermite_one(&h, k, &out[k]);
     return st;
 }
@@ -279,21 +318,43 @@ static int preimage_safe(phf_vec2 p0, const phf_vec2 w[3])
     return 1;
 }
 
-/* How far the computed total turning of the preimage w can fall below the
- * floor 2 dist(arg(conj(w0) w2), 2 pi Z), rad.  The exact value is the sum
- * over monotone pieces of the line factors' rotations (turning_of_w); the
- * pieces telescope to arg of L1(1) L2(1) = (a - q)(q - c) = q w2 minus that
- * of L1(0) L2(0) = q w0, exact at t = 0 but at t = 1 off by the rounding of
- * the root q and of the two subtractions: relative errors of a few units
- * of 1e-16 times (|a| + |q| + |c|) / |w2|, with |a|, |b|, |q| bounded by a
- * few |w_i|.  1e-11 (1 + sum |w_i|^2 / min(|w0|^2, |w2|^2)) is that with a
- * factor of more than 100 to spare, and still far below any gap that
- * matters (the floors differ by ~2 pi).  +inf (no floor) on overflow. */
-static phf_real turning_floor_margin(const phf_vec2 w[3])
+static phf_real cx_l1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
+
+/* preimage_safe for all four candidates, known without their roots: with
+ * the components of w0 and w2 below 1e15 and |disc| <= |disc|_1 below
+ * 1e30 for both pairs, |root| < 1e15 and w1 = (-3 (w0 + w2) +- root) / 4
+ * has components below 2e15 (finite products in float too).  0 does not
+ * mean unsafe, only "build the candidates to know". */
+static int pairs_safe(const hermite_base *h, const phf_vec2 disc[2])
 {
-    phf_real n0 = phf_v2_dot(w[0], w[0]), n2 = phf_v2_dot(w[2], w[2]);
-    phf_real sum = n0 + phf_v2_dot(w[1], w[1]) + n2, lo = phf_min(n0, n2);
-    phf_real m = PHF_R(2e-11) * (PHF_R(1.0) + sum / lo);
+    const phf_real lim = PHF_R(1e15);
+    phf_vec2 w[3];
+    w[0] = w[1] = h->w0;
+    w[2] = h->sq1;
+    return cx_l1(h->w0) < lim && cx_l1(h->sq1) < lim && cx_l1(disc[0]) < lim * lim
+        && cx_l1(disc[1]) < lim * lim && preimage_safe(h->p0, w);
+}
+
+/* How far the computed total turning of a candidate of pair i (w2, disc)
+ * can fall below the floor 2 dist(arg(conj(w0) w2), 2 pi Z), rad.  The
+ * exact value is the sum over monotone pieces of the line factors'
+ * rotations (turning_of_w); the pieces telescope to arg of L1(1) L2(1) =
+ * (a - q)(q - c) = q w2 minus that of L1(0) L2(0) = q w0, exact at t = 0
+ * but at t = 1 off by the rounding of the root q and of the two
+ * subtractions: relative errors of a few units of 1e-16 times (|a| + |q| +
+ * |c|) / |w2|, with |a|, |b|, |q| bounded by a few |w_i|.  1e-11 (1 + sum
+ * |w_i|^2 / min(|w0|^2, |w2|^2)) is that with a factor of more than 100 to
+ * spare, and still far below any gap that matters (the floors differ by
+ * ~2 pi).  Here |w1|^2 is bounded without the root, for both candidates
+ * of the pair: |w1|^2 <= (|3 (w0 + w2)| + |root|)^2 / 16 <= (9 |w0 +
+ * w2|^2 + |disc|_1) / 8, |root|^2 = |disc|; a larger margin is a lower
+ * floor, still true.  +inf (no floor) on overflow. */
+static phf_real turning_floor_margin(phf_vec2 w0, phf_vec2 w2, phf_vec2 disc)
+{
+    phf_vec2 s = phf_v2_add(w0, w2);
+    phf_real n0 = phf_v2_dot(w0, w0), n2 = phf_v2_dot(w2, w2);
+    phf_real sum = n0 + (PHF_R(9.0) * phf_v2_dot(s, s) + cx_l1(disc)) * PHF_R(0.125) + n2;
+    phf_real m = PHF_R(2e-11) * (PHF_R(1.0) + sum / phf_min(n0, n2));
     return m < (phf_real)HUGE_VAL ? m : (phf_real)HUGE_VAL;
 }
 
@@ -305,88 +366,109 @@ static phf_real turning_floor_margin(const phf_vec2 w[3])
  * distance of arg(conj(w0) w2) to the nearest multiple of 2 pi: one atan2
  * for the pair w2 = +sqrt(d1), and pi minus that for the pair w2 = -sqrt(d1)
  * (one pair turns by about the heading change, the other by about 2 pi
- * minus it).  Exact turnings are then computed in order of the floor,
- * skipping every candidate whose floor exceeds the least exact value m
- * by more than 1e-8 m + 1e-10 (its margin subtracted).  Why that keeps the
- * rule: such a candidate turns more than every candidate within 5e-9 m +
- * 5e-11 of m (the set L), and by more than the tie tolerance.  In the
- * sequential rule, the best after the step of the least candidate stays
- * in L (each step moves it by at most one tolerance, three steps); a
- * candidate outside L meeting a best in L is neither tied nor smaller, so
- * it is passed over; one that is the best when the first of L arrives is
- * replaced by it, untied, with no energy kept.  So the winner is that of
- * the rule run on L alone, and likewise on the computed candidates (a
- * superset of L) in their fixed order.  A candidate whose build could
- * fail (preimage_safe) is built first, so that the statuses stay those
- * of building all four.  Same bits as the exhaustive rule. */
-static phf_status hermite_pick(phf_vec2 p0, phf_real theta0, phf_real m0,
-                               phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
-                               phf_ph5_energy_scratch *scratch)
+ * minus it).  Exact turnings are then computed pair by pair in order of
+ * the floor, skipping every candidate whose floor exceeds the least exact
+ * value m so far by more than 1e-8 m + 1e-10 (its margin subtracted); a
+ * pair wholly skipped never has its discriminant's root taken.  Why that
+ * keeps the rule: such a candidate turns more than every candidate within
+ * 5e-9 m + 5e-11 of the final m (the set L), and by more than the tie
+ * tolerance.  In the sequential rule, the best after the step of the least
+ * candidate stays in L (each step moves it by at most one tolerance, three
+ * steps); a candidate outside L meeting a best in L is neither tied nor
+ * smaller, so it is passed over; one that is the best when the first of L
+ * arrives is replaced by it, untied, with no energy kept.  So the winner
+ * is that of the rule run on L alone, and likewise on the computed
+ * candidates (a superset of L) in their fixed order, whatever the order in
+ * which they were computed.  Where pairs_safe cannot vouch for every
+ * candidate's build, all four are built first (preimage_safe), so that the
+ * statuses stay those of building all four.  Same bits as the exhaustive
+ * rule. */
+static phf_status hermite_pick(hermite_base *h, phf_ph5 *out, phf_ph5_energy_scratch *scratch)
 {
-    hermite_base h;
     phf_ph5 tmp;
-    phf_vec2 w[4][3];
-    phf_real turn[4], lb[4], ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL, dist;
-    int known[4] = { 0, 0, 0, 0 }, order[4] = { 0, 1, 2, 3 };
-    phf_status st;
-    int i, j, k, best = -1;
-    if (!out) return PHF_E_NULL;
-    st = hermite_setup(p0, theta0, m0, p1, theta1, m1, &h);
-    for (k = 0; k < 4 && st == PHF_OK; ++k) {
-        hermite_w(&h, k, w[k]);
-        if (!preimage_safe(h.p0, w[k])) st = hermite_one(&h, k, &tmp);
+    phf_vec2 w[4][3], disc[2];
+    phf_real turn[4], lb[2], ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL, dist, d0, arg02 = PHF_R(0.0);
+    int known[4] = { 0, 0, 0, 0 }, rooted[2] = { 0, 0 };
+    int i, j, k, pass, best = -1;
+    disc[0] = hermite_disc(h, 0);
+    disc[1] = hermite_disc(h, 1);
+    if (!pairs_safe(h, disc)) {
+        for (k = 0; k < 4; ++k) {
+            phf_status st;
+            h->root[k / 2] = phf_cx_sqrt(disc[k / 2]);
+            hermite_w(h, k, w[k]);
+            if (!preimage_safe(h->p0, w[k]) && (st = hermite_one(h, k, &tmp)) != PHF_OK) return st;
+        }
+        rooted[0] = rooted[1] = 1;
     }
-    if (st != PHF_OK) return st;
-    dist = phf_fabs(phf_atan2(phf_v2_cross(h.w0, h.sq1), phf_v2_dot(h.w0, h.sq1)));
-    for (k = 0; k < 4; ++k) {
-        phf_real margin = turning_floor_margin(w[k]);
-        lb[k] = margin < (phf_real)HUGE_VAL
-            ? PHF_R(2.0) * (k < 2 ? dist : PHF_PI - dist) - margin : -(phf_real)HUGE_VAL;
+    d0 = phf_atan2(phf_v2_cross(h->w0, h->sq1), phf_v2_dot(h->w0, h->sq1));   /* arg_of_ends of pair 0 */
+    dist = phf_fabs(d0);
+    for (i = 0; i < 2; ++i) {
+        phf_real margin = turning_floor_margin(h->w0, hermite_w2(h, i), disc[i]);
+        lb[i] = margin < (phf_real)HUGE_VAL
+            ? PHF_R(2.0) * (i == 0 ? dist : PHF_PI - dist) - margin : -(phf_real)HUGE_VAL;
     }
-    for (i = 1; i < 4; ++i) {                 /* stable insertion sort by floor */
-        int v = order[i];
-        for (j = i - 1; j >= 0 && lb[order[j]] > lb[v]; --j) order[j + 1] = order[j];
-        order[j + 1] = v;
-    }
-    for (i = 0; i < 4; ++i) {
-        phf_real kn[3];
-        k = order[i];
-        /* least only falls, so a candidate skipped here stays beyond it */
-        if (lb[k] > least * (PHF_R(1.0) + PHF_R(1e-8)) + PHF_R(1e-10)) continue;
-        knum_of(w[k][0], w[k][1], w[k][2], kn);
-        if (turning_of_w(w[k], kn, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
-        known[k] = 1;
-        if (turn[k] < least) least = turn[k];
+    for (pass = 0; pass < 2; ++pass) {
+        i = (lb[1] < lb[0]) != (pass == 1);   /* the lower floor first, pair 0 on a tie */
+        for (j = 0; j < 2; ++j) {
+            phf_real kn[3];
+            k = 2 * i + j;
+            /* least only falls, so a candidate skipped here stays beyond it */
+            if (lb[i] > least * (PHF_R(1.0) + PHF_R(1e-8)) + PHF_R(1e-10)) continue;
+            if (!rooted[i]) { h->root[i] = phf_cx_sqrt(disc[i]); rooted[i] = 1; }
+            hermite_w(h, k, w[k]);
+            /* both of a pair share w0 and w2; j = 1 is skipped if j = 0 is */
+            if (j == 0) arg02 = i == 0 ? d0 : arg_of_ends(w[k]);
+            knum_of(w[k][0], w[k][1], w[k][2], kn);
+            if (turning_of_w(w[k], kn, arg02, &turn[k]) != PHF_OK) turn[k] = (phf_real)HUGE_VAL;
+            known[k] = 1;
+            if (turn[k] < least) least = turn[k];
+        }
     }
     for (k = 0; k < 4; ++k) {                 /* the rule, on the computed ones */
         if (!known[k]) continue;
         if (best < 0) {
             best = k;
         } else if (close_rel(turn[k], turn[best], PHF_R(1e-12))) {
-            phf_real ek = energy_or_huge(&h, k, &tmp, scratch);
-            if (ebest < PHF_R(0.0)) ebest = energy_or_huge(&h, best, &tmp, scratch);
+            phf_real ek = energy_or_huge(h, k, &tmp, scratch);
+            if (ebest < PHF_R(0.0)) ebest = energy_or_huge(h, best, &tmp, scratch);
             if (ek < ebest && !close_rel(ek, ebest, PHF_R(0.0))) { best = k; ebest = ek; }
         } else if (turn[k] < turn[best]) {
             best = k;
             ebest = PHF_R(-1.0);
         }
     }
-    return hermite_one(&h, best, out);
+    return hermite_one(h, best, out);
 }
 
 phf_status phf_ph5_hermite(phf_vec2 p0, phf_real theta0, phf_real m0,
                            phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out)
 {
     phf_ph5_energy_scratch scratch;   /* for ties only; the planner passes its own */
-    return hermite_pick(p0, theta0, m0, p1, theta1, m1, out, &scratch);
+    return phf_ph5_hermite_ws(p0, theta0, m0, p1, theta1, m1, out, &scratch);
 }
 
 phf_status phf_ph5_hermite_ws(phf_vec2 p0, phf_real theta0, phf_real m0,
                               phf_vec2 p1, phf_real theta1, phf_real m1, phf_ph5 *out,
                               phf_ph5_energy_scratch *scratch)
 {
-    if (!scratch) return PHF_E_NULL;
-    return hermite_pick(p0, theta0, m0, p1, theta1, m1, out, scratch);
+    hermite_base h;
+    phf_status st;
+    if (!out || !scratch) return PHF_E_NULL;
+    if ((st = hermite_setup(p0, theta0, m0, p1, theta1, m1, &h)) != PHF_OK) return st;
+    return hermite_pick(&h, out, scratch);
+}
+
+phf_status phf_ph5_hermite_ends_ws(phf_vec2 p0, phf_real theta0, phf_real m0, const phf_vec2 end0[2],
+                                   phf_vec2 p1, phf_real theta1, phf_real m1, const phf_vec2 end1[2],
+                                   phf_ph5 *out, phf_ph5_energy_scratch *scratch)
+{
+    hermite_base h;
+    phf_status st;
+    if (!out || !scratch || !end0 || !end1) return PHF_E_NULL;
+    if ((st = hermite_check(p0, theta0, m0, p1, theta1, m1)) != PHF_OK) return st;
+    hermite_join(p0, end0, p1, end1, &h);
+    return hermite_pick(&h, out, scratch);
 }
 
 /* ---- Evaluation ---------------------------------------------------------- */
@@ -600,25 +682,39 @@ static int w_zeros(const phf_vec2 w[3], phf_vec2 z[2])
     return n;
 }
 
-/* The total turning of the preimage w with N = kn (Bernstein). */
-static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real *turning)
+/* The total turning of the preimage w with N = kn (Bernstein); arg02 =
+ * atan2(cross(w0, w2), dot(w0, w2)).  The sum over monotone pieces of
+ * |change of arg w|, but with the last piece's change taken as the whole
+ * change T minus the others' (one atan2 fewer): T is arg02 plus the
+ * multiple of 2 pi that the line factors' rotations over [0, 1] fix
+ * (product_arg_change: L1(0) L2(0) = q w0 and L1(1) L2(1) = q w2, so
+ * arg02 is T modulo 2 pi, up to the rounding of q that
+ * turning_floor_margin allows for).  The whole interval's rotations also
+ * make the checks of L vanishing at 1 or inside (a line through 0). */
+static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real arg02, phf_real *turning)
 {
-    phf_vec2 a, c, q;
-    phf_real knots[4], total = PHF_R(0.0);
-    int nk, i;
+    phf_vec2 a, c, q, z1, z2, nq, nc;
+    phf_real knots[4], part = PHF_R(0.0), sum = PHF_R(0.0), whole;
+    int nk, i, q1, q2;
     w_factor(w, &a, &q, &c);
+    nq = phf_v2_scale(q, PHF_R(-1.0));
+    nc = phf_v2_scale(c, PHF_R(-1.0));
+    if (line_rotation(a, nq, PHF_R(0.0), PHF_R(1.0), &z1, &q1) != 0
+        || line_rotation(q, nc, PHF_R(0.0), PHF_R(1.0), &z2, &q2) != 0)
+        return PHF_E_DEGENERATE;
+    whole = arg_near(arg02, q1 + q2);
     knots[0] = PHF_R(0.0);
     nk = 1 + quad_roots_unit(kn, &knots[1]);
-    knots[nk++] = PHF_R(1.0);
-    for (i = 0; i + 1 < nk; ++i) {
-        phf_vec2 z1, z2;
-        int q1, q2;
-        if (line_rotation(a, phf_v2_scale(q, PHF_R(-1.0)), knots[i], knots[i + 1], &z1, &q1) != 0
-            || line_rotation(q, phf_v2_scale(c, PHF_R(-1.0)), knots[i], knots[i + 1], &z2, &q2) != 0)
+    for (i = 0; i + 1 < nk; ++i) {            /* every piece but the last */
+        phf_real d;
+        if (line_rotation(a, nq, knots[i], knots[i + 1], &z1, &q1) != 0
+            || line_rotation(q, nc, knots[i], knots[i + 1], &z2, &q2) != 0)
             return PHF_E_DEGENERATE;
-        total += phf_fabs(product_arg_change(z1, q1, z2, q2));
+        d = product_arg_change(z1, q1, z2, q2);
+        sum += d;
+        part += phf_fabs(d);
     }
-    *turning = PHF_R(2.0) * total;
+    *turning = PHF_R(2.0) * (part + phf_fabs(whole - sum));
     return PHF_OK;
 }
 
@@ -627,7 +723,7 @@ phf_status phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning)
     phf_status st;
     if (!seg || !turning) return PHF_E_NULL;
     if ((st = seg_check(seg)) != PHF_OK) return st;
-    return turning_of_w(seg->w, seg->knum, turning);
+    return turning_of_w(seg->w, seg->knum, arg_of_ends(seg->w), turning);
 }
 
 /* ---- Bending energy: adaptive Gauss-Kronrod (7, 15) ------------------------ */

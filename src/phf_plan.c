@@ -346,6 +346,20 @@ static int memo_matches(const phf_plan_scratch *x, int k)
            memcmp(&c->m1, &x->m[k + 1], sizeof c->m1) == 0;
 }
 
+/* Waypoint k's Hermite end, made anew only when its heading or modulus
+ * changed (bit for bit: the same inputs give the same end). */
+static const phf_vec2 *waypoint_end(phf_plan_scratch *x, int k)
+{
+    if (!x->end_valid[k] || memcmp(&x->end_heading[k], &x->heading[k], sizeof x->heading[k]) != 0
+        || memcmp(&x->end_m[k], &x->m[k], sizeof x->m[k]) != 0) {
+        phf_ph5_hermite_end(x->heading[k], x->m[k], x->end[k]);
+        x->end_heading[k] = x->heading[k];
+        x->end_m[k] = x->m[k];
+        x->end_valid[k] = 1;
+    }
+    return x->end[k];
+}
+
 /* G2 legs: the G3 triarc with the waypoint_dkappa() rates at interior
  * waypoints (free at start and goal), so that neighbouring legs join with
  * continuous curvature rate; where its refinement does not converge the
@@ -372,8 +386,9 @@ static phf_status build_segments(phf_plan_scratch *x)
             st = PHF_OK;   /* x->seg[k] is still the segment these inputs give */
         } else {
             x->memo[k].valid = 0;
-            st = phf_ph5_hermite_ws(x->p[k], x->heading[k], x->m[k],
-                                    x->p[k + 1], x->heading[k + 1], x->m[k + 1], &x->seg[k], &x->energy);
+            st = phf_ph5_hermite_ends_ws(x->p[k], x->heading[k], x->m[k], waypoint_end(x, k),
+                                         x->p[k + 1], x->heading[k + 1], x->m[k + 1], waypoint_end(x, k + 1),
+                                         &x->seg[k], &x->energy);
         }
         if (st != PHF_OK) return st;
     }
@@ -810,6 +825,7 @@ static phf_status plan_stage2(phf_plan_workspace *ws, phf_plan_result *res)
     }
     for (j = 0; j < dim; ++j) guess[j] = phf_clamp(guess[j], ws->problem.lower[j], ws->problem.upper[j]);
     for (j = 0; j + 1 < x->n; ++j) x->memo[j].valid = 0;   /* stage 1 moved the waypoints */
+    for (j = 0; j < x->n; ++j) x->end_valid[j] = 0;
     /* Stage 1's screen is done with: per leg, the rectangles near a box
      * round the (now fixed) waypoints and whether it is inside the area,
      * at segment_terms' clearance and margin. */

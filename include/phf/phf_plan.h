@@ -259,6 +259,11 @@ typedef struct phf_plan_scratch {
     phf_sample_limits limits_between;        /* the same with half the margin (between samples) */
     phf_vec2 start_dir, goal_dir;            /* stage 1: unit start and goal headings */
     phf_real tan_max;                        /* stage 1: tan((pi - 1e-3) / 2), the turn room's cap */
+    /* G1 stage 2: each waypoint's Hermite end (d and sqrt(d), shared by the
+     * two segments that meet there) and the heading and modulus it is of. */
+    phf_vec2 end[PHF_MAX_WAYPOINTS][2];
+    phf_real end_heading[PHF_MAX_WAYPOINTS], end_m[PHF_MAX_WAYPOINTS];
+    int end_valid[PHF_MAX_WAYPOINTS];
 } phf_plan_scratch;
 
 /* Caller-owned workspace: a firmware declares it static.  The graph and the
