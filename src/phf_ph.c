@@ -328,11 +328,9 @@ static phf_real cx_l1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
 static int pairs_safe(const hermite_base *h, const phf_vec2 disc[2])
 {
     const phf_real lim = PHF_R(1e15);
-    phf_vec2 w[3];
-    w[0] = w[1] = h->w0;
-    w[2] = h->sq1;
-    return cx_l1(h->w0) < lim && cx_l1(h->sq1) < lim && cx_l1(disc[0]) < lim * lim
-        && cx_l1(disc[1]) < lim * lim && preimage_safe(h->p0, w);
+    return phf_v2_dot(h->w0, h->w0) > PHF_R(0.0) && cx_l1(h->w0) < lim && cx_l1(h->sq1) < lim
+        && cx_l1(disc[0]) < lim * lim && cx_l1(disc[1]) < lim * lim
+        && phf_fabs(h->p0.x) < PHF_R(1e300) && phf_fabs(h->p0.y) < PHF_R(1e300);
 }
 
 /* How far the computed total turning of a candidate of pair i (w2, disc)
@@ -682,20 +680,74 @@ static int w_zeros(const phf_vec2 w[3], phf_vec2 z[2])
     return n;
 }
 
+/* The change of arg w over a piece on which N has the sign of nm, from d,
+ * its value modulo 2 pi in (-pi, pi]: the change has the sign of N and
+ * |change| < 2 pi (two line factors, each turning by less than pi), so it
+ * is d or d -+ 2 pi, unless d is within 1e-6 of 0, where rounding could
+ * tell 0 from 2 pi wrongly (then 0: use the factors' octants). */
+static int signed_change(phf_real d, phf_real nm, phf_real *change)
+{
+    if (!(phf_fabs(d) > PHF_R(1e-6))) return 0;
+    if (nm > PHF_R(0.0)) *change = d > PHF_R(0.0) ? d : d + PHF_TWO_PI;
+    else *change = d < PHF_R(0.0) ? d : d - PHF_TWO_PI;
+    return 1;
+}
+
+/* The total turning over the pieces between knots[0..nk-1] (0 and the
+ * roots of N) and 1 with no factoring of w: each piece's change of arg w
+ * from arg(conj(w(ta)) w(tb)) (the last one's from arg02 minus the
+ * others') and the sign of N at its midpoint (signed_change).  Returns 0,
+ * undecided, where w vanishes at an end, N at a midpoint is within
+ * rounding of 0 (1e-12 of its coefficients: a double root, real data) or
+ * a change is within 1e-6 of a multiple of 2 pi. */
+static int turning_by_signs(const phf_vec2 w[3], const phf_real kn[3], const phf_real *knots, int nk,
+                            phf_real arg02, phf_real *turning)
+{
+    phf_vec2 wa = w[0];
+    phf_real part = PHF_R(0.0), sum = PHF_R(0.0);
+    phf_real tiny = PHF_R(1e-12) * (phf_fabs(kn[0]) + phf_fabs(kn[1]) + phf_fabs(kn[2]));
+    int i;
+    if (!(phf_v2_dot(w[0], w[0]) > PHF_R(0.0)) || !(phf_v2_dot(w[2], w[2]) > PHF_R(0.0))) return 0;
+    for (i = 0; i < nk; ++i) {
+        phf_real tb = i + 1 < nk ? knots[i + 1] : PHF_R(1.0), d, change;
+        phf_real nm = bern_eval(kn, 2, PHF_R(0.5) * (knots[i] + tb));
+        if (!(phf_fabs(nm) > tiny)) return 0;
+        if (i + 1 < nk) {
+            phf_vec2 wb = w_eval(w, tb, NULL);
+            d = phf_atan2(phf_v2_cross(wa, wb), phf_v2_dot(wa, wb));
+            wa = wb;
+        } else if (i > 0) {                   /* arg02 - sum, reduced to (-pi, pi] */
+            d = arg02 - sum;
+            d -= PHF_TWO_PI * phf_floor(d * (PHF_R(1.0) / PHF_TWO_PI) + PHF_R(0.5));
+        } else {
+            d = arg02;
+        }
+        if (!signed_change(d, nm, &change)) return 0;
+        sum += change;
+        part += phf_fabs(change);
+    }
+    *turning = PHF_R(2.0) * part;
+    return 1;
+}
+
 /* The total turning of the preimage w with N = kn (Bernstein); arg02 =
  * atan2(cross(w0, w2), dot(w0, w2)).  The sum over monotone pieces of
- * |change of arg w|, but with the last piece's change taken as the whole
- * change T minus the others' (one atan2 fewer): T is arg02 plus the
- * multiple of 2 pi that the line factors' rotations over [0, 1] fix
- * (product_arg_change: L1(0) L2(0) = q w0 and L1(1) L2(1) = q w2, so
- * arg02 is T modulo 2 pi, up to the rounding of q that
- * turning_floor_margin allows for).  The whole interval's rotations also
- * make the checks of L vanishing at 1 or inside (a line through 0). */
+ * |change of arg w|: turning_by_signs where it can decide, else with the
+ * line factors of w (product_arg_change), the last piece's change taken
+ * as the whole change T minus the others' (one atan2 fewer): T is arg02
+ * plus the multiple of 2 pi that the factors' rotations over [0, 1] fix
+ * (L1(0) L2(0) = q w0 and L1(1) L2(1) = q w2, so arg02 is T modulo 2 pi,
+ * up to the rounding of q that turning_floor_margin allows for).  The
+ * whole interval's rotations also make the checks of L vanishing at 1 or
+ * inside (a line through 0). */
 static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_real arg02, phf_real *turning)
 {
     phf_vec2 a, c, q, z1, z2, nq, nc;
-    phf_real knots[4], part = PHF_R(0.0), sum = PHF_R(0.0), whole;
+    phf_real knots[3], part = PHF_R(0.0), sum = PHF_R(0.0), whole;
     int nk, i, q1, q2;
+    knots[0] = PHF_R(0.0);
+    nk = 1 + quad_roots_unit(kn, &knots[1]);
+    if (turning_by_signs(w, kn, knots, nk, arg02, turning)) return PHF_OK;
     w_factor(w, &a, &q, &c);
     nq = phf_v2_scale(q, PHF_R(-1.0));
     nc = phf_v2_scale(c, PHF_R(-1.0));
@@ -703,8 +755,6 @@ static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_re
         || line_rotation(q, nc, PHF_R(0.0), PHF_R(1.0), &z2, &q2) != 0)
         return PHF_E_DEGENERATE;
     whole = arg_near(arg02, q1 + q2);
-    knots[0] = PHF_R(0.0);
-    nk = 1 + quad_roots_unit(kn, &knots[1]);
     for (i = 0; i + 1 < nk; ++i) {            /* every piece but the last */
         phf_real d;
         if (line_rotation(a, nq, knots[i], knots[i + 1], &z1, &q1) != 0

@@ -173,10 +173,11 @@ phf_ph5_eval_at_length(const phf_ph5 *seg, phf_real s, phf_ph5_point *out);
 /* Total turning integral |kappa| ds, rad, exact up to rounding: the tangent
  * angle is 2 arg w(t); split [0, 1] at the real roots of N(t) (where kappa
  * changes sign) and add the exact change of arg w on each piece: one
- * atan2 of the product of the two linear factors' rotations, its branch
- * (the change may exceed pi) fixed by the factors' octants; the last
- * piece's change is the whole one (arg(conj(w0) w2), its branch fixed by
- * the factors' octants over [0, 1]) minus the others'.  A segment whose w vanishes
+ * atan2 of conj(w(ta)) w(tb), its branch (the change may exceed pi, never
+ * 2 pi) fixed by the sign of N there; the last piece's from arg(conj(w0)
+ * w2) minus the others'.  Where that cannot decide (N or a change within
+ * rounding of 0: double roots, real data, end zeros of w), w is factored
+ * into two lines and each piece's branch fixed by their octants.  A segment whose w vanishes
  * exactly somewhere in [0, 1] (a cusp; e.g. real data with a sign change
  * of w) gives PHF_E_DEGENERATE; a near-zero of w is a tiny loop and
  * correctly adds about 2 pi. */
