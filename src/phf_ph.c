@@ -180,6 +180,12 @@ static phf_status hermite_check(phf_vec2 p0, phf_real theta0, phf_real m0,
         || !phf_isfinite(theta1) || !phf_isfinite(m0) || !phf_isfinite(m1))
         return PHF_E_NONFINITE;
     if (!(m0 > PHF_R(0.0)) || !(m1 > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    /* Without a square root where the chord is clearly long enough: |dp| >=
+     * its largest component, and max(1, |p0|, |p1|) <= 1 + |p0|_1 + |p1|_1
+     * (the factor 2 covers the rounding of both tests). */
+    if (phf_max(phf_fabs(p1.x - p0.x), phf_fabs(p1.y - p0.y))
+        > PHF_R(2e-12) * (PHF_R(1.0) + phf_fabs(p0.x) + phf_fabs(p0.y) + phf_fabs(p1.x) + phf_fabs(p1.y)))
+        return PHF_OK;
     scale = phf_max(PHF_R(1.0), phf_max(phf_v2_norm(p0), phf_v2_norm(p1)));
     if (!(phf_v2_norm(phf_v2_sub(p1, p0)) > PHF_R(1e-12) * scale)) return PHF_E_DEGENERATE;
     return PHF_OK;
@@ -638,9 +644,12 @@ static int quad_roots_unit(const phf_real c[3], phf_real r[2])
     } else {
         disc = b * b - PHF_R(4.0) * a * cc;
         if (disc >= PHF_R(0.0)) {
+            /* Divide only for a quotient that can fall in (0, 1): the same
+             * signs and a smaller numerator (the rounded quotient is below
+             * 1 only if the exact one is). */
             q = -PHF_R(0.5) * (b + (b < PHF_R(0.0) ? -phf_sqrt(disc) : phf_sqrt(disc)));
-            cand[n++] = q / a;
-            if (phf_fabs(q) > PHF_R(0.0)) cand[n++] = cc / q;
+            if ((q > PHF_R(0.0)) == (a > PHF_R(0.0)) && phf_fabs(q) < phf_fabs(a)) cand[n++] = q / a;
+            if ((cc > PHF_R(0.0)) == (q > PHF_R(0.0)) && phf_fabs(cc) < phf_fabs(q)) cand[n++] = cc / q;
         }
     }
     for (i = 0; i < n; ++i)

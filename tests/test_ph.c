@@ -6,6 +6,7 @@
  * hodograph 5 (p[k+1] - p[k]) and the second difference 20 (...)), and
  * integrates with its own adaptive Simpson rule; closed forms where the
  * geometry has them (straight lines, a planted curvature peak). */
+#include <string.h>
 #include "check_util.h"
 #include "phf/phf_ph.h"
 #include "../src/phf_internal_ph.h"   /* the closed form and the quadrature apart */
@@ -496,6 +497,121 @@ START_TEST(total_turning_near_cusps_and_end_zeros)
             ck_assert_ok(phf_ph5_total_turning(&s, &tl));
             ck_assert_msg(fabs(tl - tq) <= 1e-7 * (1.0 + tq), "case %d/%d: %.17g vs %.17g", i, j, tl, tq);
         }
+}
+END_TEST
+
+/* arg w(t) of a preimage, the test's own Bernstein sum (long double). */
+static double tb_arg_w(const phf_vec2 w[3], double t)
+{
+    long double T = t, u = 1.0L - T;   /* extra digits where w is near 0 */
+    return (double)atan2l(w[0].y * u * u + 2.0L * w[1].y * u * T + w[2].y * T * T,
+                          w[0].x * u * u + 2.0L * w[1].x * u * T + w[2].x * T * T);
+}
+
+/* |change of arg w| over [a, b] (args ta, tb there), bisected until each
+ * step changes it by less than 0.01 rad: a near zero of w, where arg w
+ * swings by about pi, is followed down to its width.  A lower bound (a
+ * step across an extremum of arg w cuts it short), within ~1e-6 here. */
+static double tb_turn(const phf_vec2 w[3], double a, double b, double ta, double tb, int depth)
+{
+    double d = tb - ta, m = 0.5 * (a + b), tm;
+    d -= 2.0 * PHF_PI * floor(d / (2.0 * PHF_PI) + 0.5);
+    if (fabs(d) < 0.01 || depth == 0) return fabs(d);
+    tm = tb_arg_w(w, m);
+    return tb_turn(w, a, m, ta, tm, depth - 1) + tb_turn(w, m, b, tm, tb, depth - 1);
+}
+
+/* Total turning: the tangent angle is 2 arg w; n equal steps, each refined. */
+static double tb_total_turn(const phf_vec2 w[3], int n)
+{
+    double sum = 0.0, prev = 0.0;
+    int i;
+    for (i = 0; i <= n; ++i) {
+        double a = tb_arg_w(w, (double)i / n);
+        if (i > 0) sum += tb_turn(w, (double)(i - 1) / n, (double)i / n, prev, a, 40);
+        prev = a;
+    }
+    return 2.0 * sum;
+}
+
+/* Preimages where the factored turning (octants of the line factors on
+ * every piece) went wrong by whole turns near a zero of w (1.964 and 1.333
+ * rad, or PHF_E_DEGENERATE, for these three), and random ones: the turning
+ * from the sign of N on each piece against the unwrapped tangent angle. */
+START_TEST(total_turning_by_the_sign_of_n)
+{
+    static const double w[][6] = {
+        { 0.00036677671871929163, -0.5265175485167749, 0.020278499164594024, 0.019783799756511677,
+          -0.00095882328374835568, -0.00064107999069384913 },
+        { 0.24202011179262309, -0.13504715195869635, -0.11707481374725767, 0.14711620720930482,
+          0.053387002431789288, -0.12786487505834043 },
+        { -0.28259608270341852, 0.053679436348696222, 0.18383498828862238, 0.40331361802062388,
+          -0.012715100547465497, -0.02874711907671812 } };
+    phf_rng r;
+    int i;
+    phf_rng_seed(&r, 77u, 3u);
+    for (i = 0; i < 203; ++i) {
+        phf_ph5 s;
+        double tl, tq;
+        if (i < 3) {
+            ck_assert_ok(phf_ph5_from_preimage(phf_v2(0, 0), phf_v2(w[i][0], w[i][1]), phf_v2(w[i][2], w[i][3]),
+                                               phf_v2(w[i][4], w[i][5]), &s));
+        } else {
+            ck_assert_ok(phf_ph5_from_preimage(phf_v2(0, 0), phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)),
+                                               phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)),
+                                               phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)), &s));
+        }
+        tq = tb_total_turn(s.w, 2000);
+        ck_assert_ok(phf_ph5_total_turning(&s, &tl));
+        ck_assert_msg(fabs(tl - tq) <= 1e-5 * (1.0 + tq), "case %d: %.17g vs %.17g", i, tl, tq);
+    }
+}
+END_TEST
+
+/* A waypoint's Hermite end is d = m e^{i theta} and its principal square
+ * root (real part >= 0, on the left half plane the sign of d's imaginary
+ * part) across theta = +-pi and many turns beyond, so that the candidates
+ * keep their order k = 2 i + j; and the shared-ends entry gives, bit for
+ * bit, the segment and status of phf_ph5_hermite_ws. */
+START_TEST(hermite_ends_are_principal_and_shared_bit_for_bit)
+{
+    static phf_ph5_energy_scratch scratch;
+    phf_rng r;
+    int n;
+    phf_rng_seed(&r, 91u, 5u);
+    for (n = 0; n < 4000; ++n) {
+        double th = n < 8 ? (n % 2 ? -1.0 : 1.0) * (n / 2 * 2 + 1) * PHF_PI : test_uniform(&r, -40.0, 40.0);
+        double m = exp(test_uniform(&r, -5.0, 5.0));
+        phf_vec2 e[2], sq;
+        if (n >= 8 && n < 40) th = nextafter((n % 2 ? -1.0 : 1.0) * PHF_PI * (1 + 2 * (n % 5)), n % 3 ? 0.0 : 100.0);
+        phf_ph5_hermite_end(th, m, e);
+        ck_assert_close(e[0].x, m * cos(th), 1e-14 * m);
+        ck_assert_close(e[0].y, m * sin(th), 1e-14 * m);
+        ck_assert(e[1].x >= 0.0);
+        if (e[0].x < 0.0 && e[0].y != 0.0) ck_assert((e[1].y > 0.0) == (e[0].y > 0.0));
+        sq = phf_v2(e[1].x * e[1].x - e[1].y * e[1].y, 2.0 * e[1].x * e[1].y);
+        ck_assert_close(sq.x, e[0].x, 1e-14 * m);
+        ck_assert_close(sq.y, e[0].y, 1e-14 * m);
+    }
+    for (n = 0; n < 3000; ++n) {
+        hdata h = random_hermite(&r);
+        phf_vec2 e0[2], e1[2];
+        phf_ph5 a, b;
+        phf_status sa, sb;
+        if (n % 7 == 1) h.th0 += 2.0 * PHF_PI * (double)(n % 5 - 2);
+        if (n % 11 == 2) h.p1 = h.p0;                  /* degenerate */
+        if (n % 13 == 3) h.m1 = -h.m1;                 /* bad modulus */
+        if (n % 17 == 4) h.th1 = NAN;                  /* non-finite */
+        if (n % 19 == 5) { h.m0 *= 1e140; h.m1 *= 1e140; }   /* huge: w near the safe bound */
+        phf_ph5_hermite_end(h.th0, h.m0, e0);
+        phf_ph5_hermite_end(h.th1, h.m1, e1);
+        memset(&a, 0, sizeof a);
+        memset(&b, 0, sizeof b);
+        sa = phf_ph5_hermite_ws(h.p0, h.th0, h.m0, h.p1, h.th1, h.m1, &a, &scratch);
+        sb = phf_ph5_hermite_ends_ws(h.p0, h.th0, h.m0, e0, h.p1, h.th1, h.m1, e1, &b, &scratch);
+        ck_assert_int_eq(sa, sb);
+        if (sa == PHF_OK) ck_assert(memcmp(&a, &b, sizeof a) == 0);
+    }
 }
 END_TEST
 
@@ -1039,6 +1155,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, selection_matches_the_exhaustive_rule);
     tcase_add_test(tc, selection_near_ties_at_the_turning_floor);
     tcase_add_test(tc, total_turning_near_cusps_and_end_zeros);
+    tcase_add_test(tc, total_turning_by_the_sign_of_n);
+    tcase_add_test(tc, hermite_ends_are_principal_and_shared_bit_for_bit);
     tcase_add_test(tc, symmetric_data_gives_a_loop_free_symmetric_curve);
     tcase_add_test(tc, bending_energy_matches_adaptive_simpson);
     tcase_add_test(tc, certified_max_curvature_bounds_dense_sampling);
