@@ -370,10 +370,10 @@ static phf_real turning_floor_margin(phf_vec2 w0, phf_vec2 w2, phf_vec2 disc)
  * distance of arg(conj(w0) w2) to the nearest multiple of 2 pi: one atan2
  * for the pair w2 = +sqrt(d1), and pi minus that for the pair w2 = -sqrt(d1)
  * (one pair turns by about the heading change, the other by about 2 pi
- * minus it).  Exact turnings are then computed pair by pair in order of
- * the floor, skipping every candidate whose floor exceeds the least exact
- * value m so far by more than 1e-8 m + 1e-10 (its margin subtracted); a
- * pair wholly skipped never has its discriminant's root taken.  Why that
+ * minus it).  Exact turnings are then computed for the pair of the lower
+ * floor, then for the other pair unless its floor (its margin subtracted)
+ * exceeds the least exact value m so far by more than 1e-8 m + 1e-10; a
+ * pair so skipped never has its discriminant's root taken.  Why that
  * keeps the rule: such a candidate turns more than every candidate within
  * 5e-9 m + 5e-11 of the final m (the set L), and by more than the tie
  * tolerance.  In the sequential rule, the best after the step of the least
@@ -391,9 +391,10 @@ static phf_status hermite_pick(hermite_base *h, phf_ph5 *out, phf_ph5_energy_scr
 {
     phf_ph5 tmp;
     phf_vec2 w[4][3], disc[2];
-    phf_real turn[4], lb[2], ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL, dist, d0, arg02 = PHF_R(0.0);
+    phf_real turn[4], cut = -(phf_real)HUGE_VAL, ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL;
+    phf_real dist, d0, arg02 = PHF_R(0.0);
     int known[4] = { 0, 0, 0, 0 }, rooted[2] = { 0, 0 };
-    int i, j, k, pass, best = -1;
+    int i, j, k, pass, lead, best = -1;
     disc[0] = hermite_disc(h, 0);
     disc[1] = hermite_disc(h, 1);
     if (!pairs_safe(h, disc)) {
@@ -407,18 +408,22 @@ static phf_status hermite_pick(hermite_base *h, phf_ph5 *out, phf_ph5_energy_scr
     }
     d0 = phf_atan2(phf_v2_cross(h->w0, h->sq1), phf_v2_dot(h->w0, h->sq1));   /* arg_of_ends of pair 0 */
     dist = phf_fabs(d0);
-    for (i = 0; i < 2; ++i) {
-        phf_real margin = turning_floor_margin(h->w0, hermite_w2(h, i), disc[i]);
-        lb[i] = margin < (phf_real)HUGE_VAL
-            ? PHF_R(2.0) * (i == 0 ? dist : PHF_PI - dist) - margin : -(phf_real)HUGE_VAL;
-    }
+    /* The pair of the lower floor (pair 0 on a tie) first, measured
+     * without a floor (skipping is optional, and it never turns less than
+     * its own floor); the other pair's floor only when it is tested. */
+    lead = dist > PHF_HALF_PI;
     for (pass = 0; pass < 2; ++pass) {
-        i = (lb[1] < lb[0]) != (pass == 1);   /* the lower floor first, pair 0 on a tie */
+        i = lead != (pass == 1);
+        if (pass == 1) {
+            phf_real margin = turning_floor_margin(h->w0, hermite_w2(h, i), disc[i]);
+            cut = margin < (phf_real)HUGE_VAL
+                ? PHF_R(2.0) * (i == 0 ? dist : PHF_PI - dist) - margin : -(phf_real)HUGE_VAL;
+        }
         for (j = 0; j < 2; ++j) {
             phf_real kn[3];
             k = 2 * i + j;
             /* least only falls, so a candidate skipped here stays beyond it */
-            if (lb[i] > least * (PHF_R(1.0) + PHF_R(1e-8)) + PHF_R(1e-10)) continue;
+            if (cut > least * (PHF_R(1.0) + PHF_R(1e-8)) + PHF_R(1e-10)) continue;
             if (!rooted[i]) { h->root[i] = phf_cx_sqrt(disc[i]); rooted[i] = 1; }
             hermite_w(h, k, w[k]);
             /* both of a pair share w0 and w2; j = 1 is skipped if j = 0 is */
