@@ -352,7 +352,9 @@ static int pairs_safe(const hermite_base *h, const phf_vec2 disc[2])
  * ~2 pi).  Here |w1|^2 is bounded without the root, for both candidates
  * of the pair: |w1|^2 <= (|3 (w0 + w2)| + |root|)^2 / 16 <= (9 |w0 +
  * w2|^2 + |disc|_1) / 8, |root|^2 = |disc|; a larger margin is a lower
- * floor, still true.  +inf (no floor) on overflow. */
+ * floor, still true.  (Where turning_by_signs decides, its changes add up
+ * to the same arg(conj(w0) w2) plus multiples of 2 pi, to a few ulps of
+ * 2 pi: far inside the margin.)  +inf (no floor) on overflow. */
 static phf_real turning_floor_margin(phf_vec2 w0, phf_vec2 w2, phf_vec2 disc)
 {
     phf_vec2 s = phf_v2_add(w0, w2);
