@@ -544,28 +544,33 @@ static void frame_at(const sample_ctx *c, phf_real t, int tangent, int rate, phf
     }
 }
 
-/* Sample t (trapezoid weight wt): the limits when `limits`, the radar
- * cost from the near radars of `radars`.  Returns 1
- * when it added a limit excess. */
-static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, radar_set radars, phf_sample_sums *out)
+/* The radars of `radars` whose reach holds the centre at t (km), into
+ * hit[] (map indices; every slot lies within the safety radius of the
+ * centre, so only these can hold a UAV); returns their number.  Done by
+ * the caller before sample_point, so that a sample with no radar in reach
+ * and no limits to check costs no call. */
+static int centre_hits(const sample_ctx *c, phf_real t, radar_set radars, phf_vec2 *pos, short hit[PHF_MAX_RADARS])
+{
+    const phf_radar *radar = c->x->sc->map.radar;
+    int q, n_hit = 0;
+    *pos = centre_at(c, t);
+    for (q = 0; q < c->n_near; ++q) {
+        phf_vec2 d = phf_v2_sub(*pos, radar[c->near[q]].center);
+        if ((radars >> q & 1u) && phf_v2_dot(d, d) < c->reach2[q]) hit[n_hit++] = (short)c->near[q];
+    }
+    return n_hit;
+}
+
+/* Sample t (trapezoid weight wt, centre pos when n_hit > 0): the limits
+ * when `limits`, the radar cost from the radars hit[0 .. n_hit - 1]
+ * (centre_hits).  Returns 1 when it added a limit excess. */
+static int sample_point(const sample_ctx *c, phf_real t, phf_real wt, int limits, phf_vec2 pos, const short *hit,
+                        int n_hit, phf_sample_sums *out)
 {
     const phf_formation *f = &c->x->sc->formation;
     phf_ph5_frame fr;
     int u, exceeded = 0;
-    short hit[PHF_MAX_RADARS];
-    int n_hit = 0;
-    fr.pos = phf_v2(PHF_R(0.0), PHF_R(0.0));
-    if (radars) {
-        const phf_radar *radar = c->x->sc->map.radar;
-        int q;
-        fr.pos = centre_at(c, t);
-        /* Every slot lies within the safety radius of the centre. */
-        for (q = 0; q < c->n_near; ++q) {
-            phf_vec2 d = phf_v2_sub(fr.pos, radar[c->near[q]].center);
-            if ((radars >> q & 1u) && phf_v2_dot(d, d) < c->reach2[q]) hit[n_hit++] = (short)c->near[q];
-        }
-        if (n_hit == 0 && !limits) return 0;
-    }
+    fr.pos = pos;
     frame_at(c, t, n_hit > 0, limits, &fr);   /* the tangent places the UAVs */
     if (limits) {
         if (phf_fabs(fr.kappa) > c->L->kappa_lim) {
@@ -614,7 +619,7 @@ static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sam
         a = st[top].a; b = st[top].b; depth = st[top].depth;
         if (part_within_limits(c, &c->x->limits_between, &st[top].q, 1)) continue;
         m = PHF_R(0.5) * (a + b);
-        if (sample_point(c, m, PHF_R(0.0), 1, 0, out)) return;
+        if (sample_point(c, m, PHF_R(0.0), 1, phf_v2(PHF_R(0.0), PHF_R(0.0)), NULL, 0, out)) return;
         if (depth == REFINE_DEPTH) continue;
         /* the lower half on top: searched first */
         part_split(&st[top].q, PHF_R(0.5), &st[top + 1].q, &st[top].q);
@@ -632,6 +637,7 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
     box2 box;
     unsigned lim_mask;
     radar_set rad_any, rmask[SAMPLE_PIECES];
+    short hit[PHF_MAX_RADARS];
     int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
     phf_real w_in = PHF_R(1.0) / (phf_real)np, w_end = PHF_R(0.5) * w_in;   /* trapezoid weights */
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
@@ -663,9 +669,11 @@ void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_
             unsigned here = shared ? (3u << p) : (1u << p);
             radar_set radars = shared ? rmask[p] & rmask[p + 1] : rmask[p];
             int limits = (lim_mask & here) == here;
-            if (limits || radars)
-                exceeded |= sample_point(&c, (phf_real)j / (phf_real)np, (j == 0 || j == np) ? w_end : w_in,
-                                         limits, radars, out);
+            phf_real t = (phf_real)j / (phf_real)np;
+            phf_vec2 pos = phf_v2(PHF_R(0.0), PHF_R(0.0));
+            int n_hit = radars ? centre_hits(&c, t, radars, &pos, hit) : 0;
+            if (limits || n_hit > 0)
+                exceeded |= sample_point(&c, t, (j == 0 || j == np) ? w_end : w_in, limits, pos, hit, n_hit, out);
         }
         if ((lim_mask >> p & 1u) && !exceeded)
             refine_limits(&c, (phf_real)j0 / (phf_real)np, (phf_real)j1 / (phf_real)np, out);
