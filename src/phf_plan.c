@@ -7,7 +7,22 @@
  *  - Stage 1 fitness: Eq. 19's terms on the polyline through the waypoints,
  *    1 / (alpha L + gamma R + penalty), R in closed form on each leg; each
  *    leg is measured only against the threats near the box its waypoints
- *    can slide in (phf_leg_screen, built once per plan).
+ *    can slide in (phf_leg_screen, built once per plan).  The penalty (see
+ *    constraint handling) sums the clearance and area violations
+ *    (rect_total + area_worst) / max(r, 1e-3) and the room to turn.
+ *  - Stage 1's room to turn (ours: the paper's stage 1 ignores curvature).
+ *    On the polyline p_0 .. p_{n-1} (start, waypoints, goal; the graph's
+ *    lead points are not in it), rho = 1 / kappa_max: direction d_{-1} the
+ *    start heading, d_k = p_{k+1} - p_k for leg k (a leg of zero length
+ *    points along +x), d_{n-1} the goal heading.  The turn phi_i in [0, pi]
+ *    at p_i is the angle from d_{i-1} to d_i, its tangent length
+ *    t_i = TURN_ROOM rho tan(min(phi_i, pi - 1e-3) / 2), TURN_ROOM = 1.3
+ *    (a circular turn needs rho tan(phi / 2) on both sides, the PH curves'
+ *    gentler turns more).  Leg k, of length L_k, needs
+ *    N_k = max(t_k + t_{k+1}, rho) (a leg shorter than a turning radius
+ *    leaves no room to change heading between its ends), and the term is the
+ *    sum over the legs with N_k > L_k of (N_k - L_k) / max(L_k, 1e-3); any
+ *    such leg counts as a violation.
  *  - Stage 2 particle: (m_0, m_1, chi_1, ..., m_{n-2}, chi_{n-2}, m_{n-1}):
  *    the tangent modulus at every waypoint and the heading at every interior
  *    one (start and goal headings are given).  Ranges: m_i in
@@ -157,15 +172,16 @@ static phf_real penalty_of(phf_real violation_sum, int violated)
     return violated ? PENALTY * (PHF_R(1.0) + violation_sum) : PHF_R(0.0);
 }
 
-/* Room to turn (our addition to stage 1; the paper's stage 1 ignores
- * curvature).  A path with |kappa| <= kappa_max through a polyline vertex
- * whose direction changes by phi needs, with turns of radius rho =
- * 1/kappa_max, a tangent length rho tan(phi/2) on both chords at that
- * vertex (the start and goal headings act as chords there).  Where two
- * neighbouring tangent lengths, times TURN_ROOM for the PH curves' gentler
- * turns, do not fit in their chord, no such path exists near this polyline:
- * the shortfall is a graded violation, so stage 1 slides waypoints until
- * stage 2 can fly them.  Every leg is also asked to be at least rho long. */
+/* Room to turn (our addition to stage 1, defined in the header comment).
+ * A path with |kappa| <= kappa_max through a polyline vertex whose
+ * direction changes by phi needs, with turns of radius rho = 1/kappa_max,
+ * a tangent length rho tan(phi/2) on both chords at that vertex (the start
+ * and goal headings act as chords there).  Where two neighbouring tangent
+ * lengths, times TURN_ROOM for the PH curves' gentler turns, do not fit in
+ * their chord, no such path exists near this polyline: the shortfall is a
+ * graded violation, so stage 1 slides waypoints until stage 2 can fly them.
+ * Every leg is also asked to be at least rho long.  tests/test_plan.c
+ * recomputes the term from the header's definition with angles. */
 #define TURN_ROOM PHF_R(1.3)
 
 /* Chord k of the polyline; a chord of zero length points along +x (the
@@ -183,7 +199,11 @@ static phf_vec2 chord_vector(const phf_vec2 *p, int k)
  * (a reversal, den = 0, gets the cap).  Stage 1 evaluates this thousands of
  * times; an atan2 per chord and a sincos per turn cost more than the rest
  * of its fitness.  u_norm, v_norm: phf_v2_norm(u), phf_v2_norm(v), which
- * the caller has. */
+ * the caller has.  Rounding: den = |u| |v| (1 + cos phi) is a difference of
+ * terms of size |u| |v|, so near a reversal the result carries a relative
+ * error of a few eps / (1 + cos phi), up to ~4e-10 at the cap (angles, or
+ * den = |w|^2 / (2 |u| |v|) with w = |v| u + |u| v, would give ~eps / (pi -
+ * phi)); harmless for a penalty, and allowed for by the test. */
 static phf_real tangent_length(phf_vec2 u, phf_real u_norm, phf_vec2 v, phf_real v_norm, phf_real rho,
                                phf_real tan_max)
 {

@@ -2,6 +2,7 @@
  * from the control points alone with the test's own geometry (de Casteljau,
  * finite differences), independent of the planner's bookkeeping. */
 #include "check_util.h"
+#include <float.h>
 #include "paper_scenarios.h"
 
 /* Plans are large: one workspace and a few results, static as on a firmware. */
@@ -352,17 +353,76 @@ START_TEST(uav_samples_cover_the_path_at_dt)
 }
 END_TEST
 
-/* Stage 1's fitness against the public geometry.  The planner screens the
- * threats leg by leg; an optimiser of the test's own probes the fitness at
- * random points and the corners of the box, and each value must be what
- * phf_map_radar_cost_polyline (closed form) and phf_polyline_violation say
- * of the same polyline: a clean polyline's fitness is exactly
- * 1 / (alpha L + gamma R), or lower by at least the documented PENALTY
- * (1000; the room to turn, which the test does not recompute); a violated
- * one's at most 1 / (alpha L + gamma R + PENALTY x (1 + violation / safety
- * radius)). */
-typedef struct probe_state { const phf_scenario *sc; const phf_plan_settings *set; int stage, clean, dirty; } probe_state;
+/* Stage 1's fitness against the public geometry and the documented room
+ * to turn.  The planner screens the threats leg by leg and measures the
+ * room to turn without trigonometry; an optimiser of the test's own probes
+ * the fitness at random points and the corners of the box, and each value
+ * must be 1 / (alpha L + gamma R + penalty) with L, R from
+ * phf_map_radar_cost_polyline (closed form), the violations from
+ * phf_polyline_violation, and the room to turn recomputed with angles
+ * (atan2, tan) from its definition in src/phf_plan.c's header: penalty =
+ * PENALTY x (1 + (rect_total + area_worst) / max(r, 1e-3) + room to turn)
+ * when anything is violated, else 0 (and then the fitness bit for bit).
+ * Tolerance 1e-12 relative, plus the rounding of the planner's
+ * tan(phi/2) = |u x v| / (|u||v| + u.v) near a reversal: its denominator
+ * |u||v| (1 + cos phi) is a difference of terms of size |u||v|, so a tangent
+ * length carries a relative error of a few eps / (1 + cos phi), allowed
+ * here as 6 eps / (1 + cos phi) (3e-9 at the cap, pi - phi = 1e-3; far
+ * below any change of the definition).  Without it a turn of pose 1 within
+ * 0.01 rad of a reversal misses 1e-12 (3e-12 on the fitness).  Probed: the
+ * paper poses, and the same with the goal heading turned by -2 rad (a
+ * sharp turn onto the goal: the paper poses' last legs never lack room).
+ * Counted: clean polylines with and without a shortfall of room, violated
+ * ones, legs whose shortfall only the "at least rho" rule makes, and first
+ * and last legs whose shortfall includes the start or the goal turn. */
+typedef struct probe_state {
+    const phf_scenario *sc;
+    const phf_plan_settings *set;
+    int stage, clean, dirty, clean_turn, rho_only, start_turn, goal_turn;
+} probe_state;
 static probe_state g_probe;
+
+#define TEST_PENALTY 1000.0
+#define TEST_TURN_ROOM 1.3
+#define TEST_PI 3.14159265358979323846
+
+/* The room-to-turn violation of the polyline pts[0..n-1] (start, waypoints,
+ * goal), rho = 1 / kmax: a[0] the start heading, a[k + 1] the direction of
+ * leg k (a leg of zero length points along +x), a[n] the goal heading; the
+ * turn phi_i in [0, pi] at pts[i] from a[i] to a[i + 1], its tangent length
+ * t_i = 1.3 rho tan(min(phi_i, pi - 1e-3) / 2); leg k of length len_k needs
+ * need_k = max(t_k + t_{k+1}, rho) and adds (need_k - len_k) / max(len_k,
+ * 1e-3) when need_k > len_k.  *slack: what the planner's rounding of the
+ * t_i may add to the sum (see above). */
+static double test_turn_room(const phf_vec2 *pts, int n, double h_start, double h_goal, double kmax,
+                             double *slack)
+{
+    double a[PHF_MAX_WAYPOINTS + 1], t[PHF_MAX_WAYPOINTS], e[PHF_MAX_WAYPOINTS], rho = 1.0 / kmax, v = 0.0;
+    int k;
+    a[0] = h_start;
+    for (k = 0; k + 1 < n; ++k) {
+        double dx = pts[k + 1].x - pts[k].x, dy = pts[k + 1].y - pts[k].y;
+        a[k + 1] = dx == 0.0 && dy == 0.0 ? 0.0 : atan2(dy, dx);
+    }
+    a[n] = h_goal;
+    for (k = 0; k < n; ++k) {
+        double phi = fmin(fabs(remainder(a[k + 1] - a[k], 2.0 * TEST_PI)), TEST_PI - 1e-3);
+        t[k] = TEST_TURN_ROOM * rho * tan(0.5 * phi);
+        e[k] = 6.0 * DBL_EPSILON * t[k] / (1.0 + cos(phi));
+    }
+    *slack = 0.0;
+    for (k = 0; k + 1 < n; ++k) {
+        double len = hypot(pts[k + 1].x - pts[k].x, pts[k + 1].y - pts[k].y);
+        double need = fmax(t[k] + t[k + 1], rho);
+        if (!(need > len)) continue;
+        v += (need - len) / fmax(len, 1e-3);
+        *slack += (e[k] + e[k + 1]) / fmax(len, 1e-3);
+        if (!(t[k] + t[k + 1] > len)) ++g_probe.rho_only;
+        if (k == 0 && t[0] > 0.0) ++g_probe.start_turn;
+        if (k + 2 == n && t[n - 1] > 0.0) ++g_probe.goal_turn;
+    }
+    return v;
+}
 
 static void probe_check(const phf_real *lam, phf_real fit)
 {
@@ -370,7 +430,8 @@ static void probe_check(const phf_real *lam, phf_real fit)
     const phf_graph_path *gp = &ws.path;
     phf_vec2 pts[PHF_MAX_WAYPOINTS];
     phf_violation v;
-    phf_real len = 0.0, radar = 0.0, base, rs = sc->formation.safety_radius;
+    phf_real len = 0.0, radar = 0.0, base, rs = sc->formation.safety_radius, kmax;
+    double turn, slack, pen, want;
     int i, n = 0, k = 0, clean;
     for (i = 0; i < gp->n; ++i) {
         const phf_candidate *c = &gp->wp[i];
@@ -383,16 +444,21 @@ static void probe_check(const phf_real *lam, phf_real fit)
     for (i = 0; i + 1 < n; ++i) len += phf_v2_norm(phf_v2_sub(pts[i + 1], pts[i]));
     ck_assert_ok(phf_map_radar_cost_polyline(&sc->map, pts, n, PHF_PLAN_RADAR_D_MIN, 0, &radar));
     ck_assert_ok(phf_polyline_violation(&sc->map, pts, n, rs, rs, &v));
+    ck_assert_ok(phf_formation_kappa_max(&sc->formation, &kmax, NULL));
+    turn = test_turn_room(pts, n, sc->start.heading, sc->goal.heading, kmax, &slack);
     clean = !(v.rect_worst > 0.0) && !(v.area_worst > 0.0);
     base = g_probe.set->w_length * len + g_probe.set->w_bending * 0.0 + g_probe.set->w_radar * radar;
-    if (clean && fit == 1.0 / (base + 0.0)) {
-        ++g_probe.clean;     /* no penalty: exactly alpha L + gamma R */
-    } else {
-        /* Penalised: the turn room (clean polyline) or the violation. */
-        double pen = 1000.0 * (1.0 + (v.rect_total + v.area_worst) / fmax(rs, 1e-3));
-        ck_assert_msg(fit <= (1.0 + 1e-12) / (base + pen), "fit %.17g, bound %.17g", fit, 1.0 / (base + pen));
-        if (!clean) ++g_probe.dirty;
-    }
+    pen = clean && !(turn > 0.0) ? 0.0
+                                 : TEST_PENALTY * (1.0 + (v.rect_total + v.area_worst) / fmax(rs, 1e-3) + turn);
+    want = 1.0 / (base + pen);
+    if (pen > 0.0)
+        ck_assert_msg(fabs(fit - want) <= (1e-12 + TEST_PENALTY * slack / (base + pen)) * want,
+                      "fit %.17g, want %.17g (room to turn %.17g)", fit, want, turn);
+    else
+        ck_assert_msg(fit == want, "fit %.17g, want %.17g exactly", fit, want);
+    if (!clean) ++g_probe.dirty;
+    else if (turn > 0.0) ++g_probe.clean_turn;
+    else ++g_probe.clean;
 }
 
 static phf_status probe_run(const phf_optimizer *self, const phf_opt_problem *pb, const phf_opt_settings *st,
@@ -589,20 +655,24 @@ START_TEST(stage1_fitness_equals_the_public_geometry)
     static const phf_optimizer probe = { "test-probe", NULL, probe_run, NULL };
     phf_scenario sc;
     phf_plan_settings set;
-    int i, clean = 0, dirty = 0;
-    for (i = 0; i < PAPER_POSE_COUNT; ++i) {
-        paper_pose_fill[i](&sc, &set);
+    int i;
+    memset(&g_probe, 0, sizeof g_probe);
+    for (i = 0; i < 2 * PAPER_POSE_COUNT; ++i) {
+        paper_pose_fill[i % PAPER_POSE_COUNT](&sc, &set);
+        if (i >= PAPER_POSE_COUNT) sc.goal.heading -= 2.0;   /* a sharp turn onto the goal */
         set.optimizer = &probe;
-        memset(&g_probe, 0, sizeof g_probe);
         g_probe.sc = &sc;
         g_probe.set = &set;
+        g_probe.stage = 0;
         ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
         ck_assert_int_eq(g_probe.stage, 2);
-        clean += g_probe.clean;
-        dirty += g_probe.dirty;
     }
-    ck_assert_int_gt(clean, 100);
-    ck_assert_int_gt(dirty, 100);
+    ck_assert_int_gt(g_probe.clean, 100);
+    ck_assert_int_gt(g_probe.clean_turn, 10);
+    ck_assert_int_gt(g_probe.dirty, 100);
+    ck_assert_int_gt(g_probe.rho_only, 0);
+    ck_assert_int_gt(g_probe.start_turn, 10);
+    ck_assert_int_gt(g_probe.goal_turn, 10);
 }
 END_TEST
 
