@@ -194,20 +194,22 @@ static phf_vec2 chord_vector(const phf_vec2 *p, int k)
 }
 
 /* TURN_ROOM rho tan(min(|phi|, pi - 1e-3) / 2) for the turn phi from
- * direction u to direction v, with no angle computed: tan(|phi|/2) =
- * |u x v| / (|u| |v| + u.v), capped at tan_max = tan((pi - 1e-3) / 2)
- * (a reversal, den = 0, gets the cap).  Stage 1 evaluates this thousands of
- * times; an atan2 per chord and a sincos per turn cost more than the rest
- * of its fitness.  u_norm, v_norm: phf_v2_norm(u), phf_v2_norm(v), which
- * the caller has.  Rounding: den = |u| |v| (1 + cos phi) is a difference of
- * terms of size |u| |v|, so near a reversal the result carries a relative
- * error of a few eps / (1 + cos phi), up to ~4e-10 at the cap (angles, or
- * den = |w|^2 / (2 |u| |v|) with w = |v| u + |u| v, would give ~eps / (pi -
- * phi)); harmless for a penalty, and allowed for by the test. */
+ * direction u to direction v, with no angle computed: with w = |v| u +
+ * |u| v (the bisector, |w| = 2 |u| |v| cos(phi / 2)), tan(|phi| / 2) =
+ * |u x v| / (|u| |v| + u.v) = 2 |u| |v| |u x v| / |w|^2, capped at
+ * tan_max = tan((pi - 1e-3) / 2) (a reversal, w = 0, gets the cap).
+ * Stage 1 evaluates this thousands of times; an atan2 per chord and a
+ * sincos per turn cost more than the rest of its fitness.  u_norm,
+ * v_norm: phf_v2_norm(u), phf_v2_norm(v), which the caller has.
+ * Rounding: w's components carry a few eps |u| |v|, so the result carries
+ * a few eps / cos(phi / 2) relative (~1e-12 at the cap); the form
+ * |u| |v| + u.v, a difference of terms of size |u| |v| near a reversal,
+ * would carry a few eps / cos^2(phi / 2). */
 static phf_real tangent_length(phf_vec2 u, phf_real u_norm, phf_vec2 v, phf_real v_norm, phf_real rho,
                                phf_real tan_max)
 {
-    phf_real num = phf_fabs(phf_v2_cross(u, v)), den = u_norm * v_norm + phf_v2_dot(u, v);
+    phf_vec2 w = phf_v2_add(phf_v2_scale(u, v_norm), phf_v2_scale(v, u_norm));
+    phf_real num = PHF_R(2.0) * u_norm * v_norm * phf_fabs(phf_v2_cross(u, v)), den = phf_v2_dot(w, w);
     phf_real t = num >= tan_max * den ? tan_max : num / den;
     return TURN_ROOM * rho * t;
 }

@@ -364,12 +364,11 @@ END_TEST
  * PENALTY x (1 + (rect_total + area_worst) / max(r, 1e-3) + room to turn)
  * when anything is violated, else 0 (and then the fitness bit for bit).
  * Tolerance 1e-12 relative, plus the rounding of the planner's
- * tan(phi/2) = |u x v| / (|u||v| + u.v) near a reversal: its denominator
- * |u||v| (1 + cos phi) is a difference of terms of size |u||v|, so a tangent
- * length carries a relative error of a few eps / (1 + cos phi), allowed
- * here as 6 eps / (1 + cos phi) (3e-9 at the cap, pi - phi = 1e-3; far
- * below any change of the definition).  Without it a turn of pose 1 within
- * 0.01 rad of a reversal misses 1e-12 (3e-12 on the fitness).  Probed: the
+ * tan(phi/2) = 2 |u||v| |u x v| / |w|^2, w = |v| u + |u| v, near a
+ * reversal: w's components carry a few eps |u||v| while |w| = 2 |u||v|
+ * cos(phi/2), so a tangent length carries a relative error of a few eps /
+ * cos(phi/2), allowed here as 8 eps / cos(phi/2) (3.6e-12 at the cap,
+ * pi - phi = 1e-3; far below any change of the definition).  Probed: the
  * paper poses, and the same with the goal heading turned by -2 rad (a
  * sharp turn onto the goal: the paper poses' last legs never lack room).
  * Counted: clean polylines with and without a shortfall of room, violated
@@ -408,7 +407,7 @@ static double test_turn_room(const phf_vec2 *pts, int n, double h_start, double 
     for (k = 0; k < n; ++k) {
         double phi = fmin(fabs(remainder(a[k + 1] - a[k], 2.0 * TEST_PI)), TEST_PI - 1e-3);
         t[k] = TEST_TURN_ROOM * rho * tan(0.5 * phi);
-        e[k] = 6.0 * DBL_EPSILON * t[k] / (1.0 + cos(phi));
+        e[k] = 8.0 * DBL_EPSILON * t[k] / cos(0.5 * phi);
     }
     *slack = 0.0;
     for (k = 0; k + 1 < n; ++k) {
