@@ -696,6 +696,30 @@ static int w_zeros(const phf_vec2 w[3], phf_vec2 z[2])
     return n;
 }
 
+/* Is w within rounding of a zero inside [0, 1] (a cusp)?  An interior zero
+ * of w is a double root of N = Im(conj(w) w'), so only where N's
+ * discriminant is within 1e-6 of zero (relative) and its vertex in [0, 1]
+ * are w's zeros found; a zero within 1e-9 (relative) of the real segment
+ * [0, 1] counts as a cusp.  Without this test the branch logic (or the
+ * factors' octants) turns rounding noise at an exact cusp into a finite
+ * turning. */
+static int near_cusp(const phf_vec2 w[3], const phf_real kn[3])
+{
+    phf_real a = kn[0] - PHF_R(2.0) * kn[1] + kn[2], b = PHF_R(2.0) * (kn[1] - kn[0]);
+    phf_real ac4 = PHF_R(4.0) * a * kn[0], disc = b * b - ac4, tv;
+    phf_vec2 z[2];
+    int n, i;
+    if (!(phf_fabs(a) > PHF_R(0.0)) || !(phf_fabs(disc) <= PHF_R(1e-6) * (b * b + phf_fabs(ac4)))) return 0;
+    tv = -b / (PHF_R(2.0) * a);
+    if (!(tv >= PHF_R(-1e-6) && tv <= PHF_R(1.0) + PHF_R(1e-6))) return 0;
+    n = w_zeros(w, z);
+    for (i = 0; i < n; ++i)
+        if (phf_fabs(z[i].y) <= PHF_R(1e-9) * (PHF_R(1.0) + phf_fabs(z[i].x)) &&
+            z[i].x >= PHF_R(-1e-9) && z[i].x <= PHF_R(1.0) + PHF_R(1e-9))
+            return 1;
+    return 0;
+}
+
 /* The change of arg w over a piece on which N has the sign of nm, from d,
  * its value modulo 2 pi in (-pi, pi]: the change has the sign of N and
  * |change| < 2 pi (two line factors, each turning by less than pi), so it
@@ -761,6 +785,7 @@ static phf_status turning_of_w(const phf_vec2 w[3], const phf_real kn[3], phf_re
     phf_vec2 a, c, q, z1, z2, nq, nc;
     phf_real knots[3], part = PHF_R(0.0), sum = PHF_R(0.0), whole;
     int nk, i, q1, q2;
+    if (near_cusp(w, kn)) return PHF_E_DEGENERATE;
     knots[0] = PHF_R(0.0);
     nk = 1 + quad_roots_unit(kn, &knots[1]);
     if (turning_by_signs(w, kn, knots, nk, arg02, turning)) return PHF_OK;

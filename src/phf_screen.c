@@ -115,7 +115,9 @@ static int segment_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_r
  * so the whole rectangle, on one side and at least `need` away: the cross
  * products d x (c - a) all have one sign and square to >= need^2 |d|^2.
  * Rounding is some ulps of the coordinates' squares, far inside the
- * callers' allowance in need. */
+ * callers' allowance in need.  Undecided (0) unless need2 is finite: with
+ * coordinates beyond ~1e81 km both squares could overflow to inf, and inf
+ * >= inf proves nothing. */
 static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real need)
 {
     phf_real dx = b.x - a.x, dy = b.y - a.y, lo, hi, c, need2 = need * need * (dx * dx + dy * dy);
@@ -123,7 +125,8 @@ static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real
     c = dx * (r->ymin - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
     c = dx * (r->ymax - a.y) - dy * (r->xmin - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
     c = dx * (r->ymax - a.y) - dy * (r->xmax - a.x); lo = phf_min(lo, c); hi = phf_max(hi, c);
-    return !(need2 > PHF_R(0.0)) ? 0 : (lo > PHF_R(0.0) && lo * lo >= need2) || (hi < PHF_R(0.0) && hi * hi >= need2);
+    if (!(need2 > PHF_R(0.0)) || !(need2 < (phf_real)HUGE_VAL)) return 0;
+    return (lo > PHF_R(0.0) && lo * lo >= need2) || (hi < PHF_R(0.0) && hi * hi >= need2);
 }
 
 /* The exact measure of a-b against r can only find it closer than rs when

@@ -893,6 +893,67 @@ START_TEST(leg_regions_change_no_screened_violation)
 }
 END_TEST
 
+/* Stage 1's screen (phf_leg_screen_build / _violation / _radar) is the
+ * public measure of its polylines, bit for bit: random maps, random boxes
+ * for the vertices, polylines inside them, against phf_polyline_violation
+ * and phf_map_radar_cost_polyline; also with every length scaled by 1e85,
+ * where the squares in the line test overflow (an inf >= inf taken as a
+ * proof would dismiss rectangles the polylines come near). */
+START_TEST(leg_screen_is_the_public_polyline_measure)
+{
+    static const double scales[2] = { 1.0, 1e85 };
+    static phf_leg_screen s;
+    phf_rng g;
+    phf_threat_map m;
+    int i, j, k, q, n_hit = 0, n_rad = 0;
+    phf_rng_seed(&g, 61u, 2u);
+    for (i = 0; i < 600; ++i) {
+        double sc = scales[i % 2], r = sc * test_uniform(&g, 0.0, 1.0), dmin = sc * 0.05;
+        phf_vec2 lo[5], hi[5], p[5];
+        int n = 2 + (int)phf_rng_below(&g, 4);
+        empty_map(&m);
+        m.n_rects = 1 + (int)phf_rng_below(&g, 8);
+        for (j = 0; j < m.n_rects; ++j) m.rect[j] = random_rect(&g);
+        m.n_radars = (int)phf_rng_below(&g, 3);
+        for (j = 0; j < m.n_radars; ++j) {
+            m.radar[j].center = rpt(&g, -6, 6);
+            m.radar[j].radius = test_uniform(&g, 0.5, 3.0);
+        }
+        for (k = 0; k < n; ++k) {
+            phf_vec2 a = rpt(&g, -8, 8), b = phf_v2(a.x + test_uniform(&g, 0, 3), a.y + test_uniform(&g, 0, 3));
+            lo[k] = a; hi[k] = b;
+        }
+        /* scale everything */
+        for (j = 0; j < 4; ++j) m.area[j] *= sc;
+        for (j = 0; j < m.n_rects; ++j) {
+            m.rect[j].xmin *= sc; m.rect[j].ymin *= sc; m.rect[j].xmax *= sc; m.rect[j].ymax *= sc;
+        }
+        for (j = 0; j < m.n_radars; ++j) {
+            m.radar[j].center = phf_v2_scale(m.radar[j].center, sc);
+            m.radar[j].radius *= sc;
+        }
+        for (k = 0; k < n; ++k) { lo[k] = phf_v2_scale(lo[k], sc); hi[k] = phf_v2_scale(hi[k], sc); }
+        ck_assert_ok(phf_threat_map_validate(&m));
+        phf_leg_screen_build(&s, &m, lo, hi, n, r);
+        for (q = 0; q < 10; ++q) {
+            phf_violation v, w;
+            double rl, rp;
+            for (k = 0; k < n; ++k) p[k] = phf_v2(test_uniform(&g, lo[k].x, hi[k].x), test_uniform(&g, lo[k].y, hi[k].y));
+            phf_leg_screen_violation(&s, &m, p, r, &v);
+            ck_assert_ok(phf_polyline_violation(&m, p, n, r, r, &w));
+            same_violation(&v, &w);
+            n_hit += w.rect_worst > 0.0;
+            rl = phf_leg_screen_radar(&s, &m, p, dmin);
+            ck_assert_ok(phf_map_radar_cost_polyline(&m, p, n, dmin, 0, &rp));
+            ck_assert(!(rl < rp) && !(rl > rp));
+            n_rad += rp > 0.0;
+        }
+    }
+    ck_assert_int_gt(n_hit, 500);
+    ck_assert_int_gt(n_rad, 300);
+}
+END_TEST
+
 /* phf_bezier_violation measures only the runs of chords near a threat:
  * the same values as the whole inscribed polyline, at every degree and
  * chord count, and > 0 exactly when the polyline's is. */
@@ -1318,6 +1379,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, screened_violation_is_the_polyline_against_what_the_screen_could_not_prove);
     tcase_add_test(tc, bezier_violation_skips_only_chords_that_cannot_add);
     tcase_add_test(tc, leg_regions_change_no_screened_violation);
+    tcase_add_test(tc, leg_screen_is_the_public_polyline_measure);
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);
     tcase_add_test(tc, radar_segment_special_cases);
     tcase_add_test(tc, radar_bezier_quadrature_matches_closed_form_on_straight_curves);

@@ -536,8 +536,10 @@ static double tb_total_turn(const phf_vec2 w[3], int n)
 
 /* Preimages where the factored turning (octants of the line factors on
  * every piece) went wrong by whole turns near a zero of w (1.964 and 1.333
- * rad, or PHF_E_DEGENERATE, for these three), and random ones: the turning
- * from the sign of N on each piece against the unwrapped tangent angle. */
+ * rad, or PHF_E_DEGENERATE, for these three; their zeros lie within a few
+ * 1e-15 of [0, 1], within rounding of a cusp, so they are now refused as
+ * one), and random ones: the turning from the sign of N on each piece
+ * against the unwrapped tangent angle. */
 START_TEST(total_turning_by_the_sign_of_n)
 {
     static const double w[][6] = {
@@ -561,10 +563,52 @@ START_TEST(total_turning_by_the_sign_of_n)
                                                phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)),
                                                phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)), &s));
         }
+        if (i < 3) {
+            ck_assert_status(phf_ph5_total_turning(&s, &tl), PHF_E_DEGENERATE);
+            continue;
+        }
         tq = tb_total_turn(s.w, 2000);
         ck_assert_ok(phf_ph5_total_turning(&s, &tl));
         ck_assert_msg(fabs(tl - tq) <= 1e-5 * (1.0 + tq), "case %d: %.17g vs %.17g", i, tl, tq);
     }
+}
+END_TEST
+
+/* Exact cusps (found by a review: the branch logic turned their rounding
+ * noise into a finite turning): integer preimages with w(t0) = 0 exactly
+ * at t0 = 1/4, 1/2, 3/4 are refused; zeros 1e-8 .. 1e-6 off the axis
+ * (tiny loops, beyond the 1e-9 of a cusp) still turn correctly, against
+ * the unwrapped tangent angle. */
+START_TEST(total_turning_refuses_exact_cusps)
+{
+    static const double t0s[3] = { 0.25, 0.5, 0.75 }, ys[3] = { 1e-8, 1e-7, 1e-6 };
+    phf_rng r;
+    int i, k;
+    phf_rng_seed(&r, 91u, 5u);
+    for (i = 0; i < 3000; ++i) {
+        /* w(t0) = (1 - t0)^2 w0 + 2 t0 (1 - t0) w1 + t0^2 w2 = 0, exact in
+         * binary with 20-bit integers */
+        double t0 = t0s[i % 3], u = 1.0 - t0;
+        phf_vec2 w0 = phf_v2(floor(test_uniform(&r, -1e6, 1e6)), floor(test_uniform(&r, -1e6, 1e6)));
+        phf_vec2 w1 = phf_v2(floor(test_uniform(&r, -1e6, 1e6)), floor(test_uniform(&r, -1e6, 1e6)));
+        phf_vec2 w2 = phf_v2(-(u * u * w0.x + 2.0 * t0 * u * w1.x) / (t0 * t0),
+                             -(u * u * w0.y + 2.0 * t0 * u * w1.y) / (t0 * t0));
+        phf_ph5 s;
+        double tl;
+        if (phf_ph5_from_preimage(phf_v2(0, 0), w0, w1, w2, &s) != PHF_OK) continue;
+        ck_assert(u * u * w0.x + 2.0 * t0 * u * w1.x + t0 * t0 * w2.x == 0.0);   /* exact */
+        ck_assert_status(phf_ph5_total_turning(&s, &tl), PHF_E_DEGENERATE);
+    }
+    for (i = 0; i < 3; ++i)
+        for (k = 0; k < 20; ++k) {
+            phf_vec2 A = phf_v2(test_uniform(&r, -2, 2), test_uniform(&r, -2, 2));
+            phf_vec2 z1 = phf_v2(test_uniform(&r, 0.1, 0.9), k % 2 ? ys[i] : -ys[i]);
+            phf_vec2 z2 = phf_v2(test_uniform(&r, -1, 2), test_uniform(&r, 0.2, 1.0));
+            phf_ph5 s = from_zeros(A, z1, z2);
+            double tl, tq = tb_total_turn(s.w, 100000);   /* fine steps: the loop is tiny */
+            ck_assert_ok(phf_ph5_total_turning(&s, &tl));
+            ck_assert_msg(fabs(tl - tq) <= 1e-6 * (1.0 + tq), "y %g case %d: %.17g vs %.17g", ys[i], k, tl, tq);
+        }
 }
 END_TEST
 
@@ -1185,6 +1229,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, selection_matches_the_exhaustive_rule);
     tcase_add_test(tc, selection_near_ties_at_the_turning_floor);
     tcase_add_test(tc, total_turning_near_cusps_and_end_zeros);
+    tcase_add_test(tc, total_turning_refuses_exact_cusps);
     tcase_add_test(tc, total_turning_by_the_sign_of_n);
     tcase_add_test(tc, hermite_ends_are_principal_and_shared_bit_for_bit);
     tcase_add_test(tc, symmetric_data_gives_a_loop_free_symmetric_curve);

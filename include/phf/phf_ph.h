@@ -178,9 +178,11 @@ phf_ph5_eval_at_length(const phf_ph5 *seg, phf_real s, phf_ph5_point *out);
  * w2) minus the others'.  Where that cannot decide (N or a change within
  * rounding of 0: double roots, real data, end zeros of w), w is factored
  * into two lines and each piece's branch fixed by their octants.  A segment whose w vanishes
- * exactly somewhere in [0, 1] (a cusp; e.g. real data with a sign change
- * of w) gives PHF_E_DEGENERATE; a near-zero of w is a tiny loop and
- * correctly adds about 2 pi. */
+ * somewhere in [0, 1] (a cusp; e.g. real data with a sign change of w),
+ * or comes within rounding of that (a zero of w within 1e-9, relative, of
+ * the real segment [0, 1], where the turning jumps by 2 pi with the last
+ * bits of the data), gives PHF_E_DEGENERATE; a zero of w farther off is a
+ * tiny loop and correctly adds about 2 pi. */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
 
