@@ -18,7 +18,10 @@ PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_rea
  * fractions over the zeros of w, see src/phf_ph.c): *energy and *err, a
  * bound of its rounding error (16 ulp of the sum of its terms' moduli, 128
  * ulp of the majorant of a pair near the axis, plus the zeros' own
- * rounding; truthful where it is below 1e-6 relative); PHF_E_DEGENERATE
+ * rounding, ~ ulp / |z1 - z2| for nearly double zeros; truthful where it
+ * is below 1e-6 relative in the tests, tests/test_ph.c, and against
+ * mpmath on nearly double zeros, where without that last term it was 2.8x
+ * too small at 4.2e-7 and 10x at 4.9e-8, review 3); PHF_E_DEGENERATE
  * where it does not apply (w not quadratic, a zero of w on the real axis,
  * or much nearer it than [0, 1] without the series of energy_near_axis
  * applying, overflow).  The adaptive

@@ -810,51 +810,200 @@ static const phf_real gk_wg[4] = {
     PHF_R(0.129484966168869693270611432679082), PHF_R(0.279705391489276667901467771423780),
     PHF_R(0.381830050505118944950369775488975), PHF_R(0.417959183673469387755102040816327) };
 
-/* The preimage in power form, w(t) = (a t + b) t + c, and N(t) =
- * Im(conj(w) w') = (n2 t + n1) t + n0 (exactly quadratic: the t^3 term
- * Im(conj(a) a) vanishes), expanded about each panel centre by gk15. */
+/* The preimage as Taylor expansions about base points t0, w(t0 + u) =
+ * (a u + b) u + w(t0) with b = w'(t0), and N(t0 + u) = Im(conj(w) w') =
+ * (n2 u + dn) u + n0 with n0 = Im(conj(w(t0)) b), dn = 2 Im(conj(w(t0)) a)
+ * (exactly quadratic: the t^3 term Im(conj(a) a) vanishes).  gk15 takes
+ * the base nearest the panel.  The bases: the ends, where w(t0) and b
+ * are the data w0 or w2 and a difference of two, and the real part of
+ * each zero of w inside (0, 1) near the axis, where w(t0) and b are
+ * evaluated in compensated arithmetic (energy_base_inside).  So near a
+ * zero of w, where |w| is tiny but a power form about a distant point
+ * cancels to its last bits (N to a few per cent for a peak at an end
+ * from a nearly double zero just outside it), the density keeps the
+ * data's own relative accuracy.  mw, mb, ma, mn: majorants of |w(t0)|,
+ * |b|, |a| (a's rounding included) and |n2|, for gk15's estimate of the
+ * density's rounding. */
+typedef struct energy_base {
+    phf_vec2 w, b;
+    phf_real t0, n0, dn, mw, mb;
+} energy_base;
+/* kn: N's Bernstein coefficients 2 Im(conj(w0) w1), Im(conj(w0) w2),
+ * 2 Im(conj(w1) w2), each to 1 ulp (cross_exact). */
 typedef struct energy_poly {
-    phf_vec2 a, b, c;
-    phf_real n2, n1, n0;
+    phf_vec2 a;
+    phf_real kn[3], n2, ma, mn;
+    int nb;
+    energy_base base[4];
 } energy_poly;
 
-static energy_poly energy_poly_of(const phf_vec2 w[3])
+static void energy_base_set(energy_base *e, phf_real t0, phf_vec2 w, phf_vec2 b, phf_real n0, phf_real dn)
+{
+    e->t0 = t0;
+    e->w = w;
+    e->b = b;
+    e->n0 = n0;
+    e->dn = dn;
+    e->mw = phf_v2_norm(w);
+    e->mb = phf_v2_norm(b);
+}
+
+/* Error-free transformations (Knuth's two-sum, Dekker's product with
+ * Veltkamp's split; exact in round-to-nearest without fused operations). */
+static void two_sum(phf_real a, phf_real b, phf_real *s, phf_real *e)
+{
+    phf_real bb;
+    *s = a + b;
+    bb = *s - a;
+    *e = (a - (*s - bb)) + (b - bb);
+}
+
+static void two_prod(phf_real a, phf_real b, phf_real *p, phf_real *e)
+{
+    phf_real ca = PHF_R(134217729.0) * a, cb = PHF_R(134217729.0) * b;
+    phf_real ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    *p = a * b;
+    *e = ((ah * bh - *p) + ah * bl + al * bh) + al * bl;
+}
+
+/* sum_i (h_i + l_i) m_i, compensated: the error is about 1 ulp of the
+ * result plus ~n ulp^2 of sum |h_i m_i|. */
+static phf_real dd_dot(const phf_real *h, const phf_real *l, const phf_real *m, int n)
+{
+    phf_real s = PHF_R(0.0), c = PHF_R(0.0), p, e, t;
+    int i;
+    for (i = 0; i < n; ++i) {
+        two_prod(h[i], m[i], &p, &e);
+        c += e + l[i] * m[i];
+        two_sum(s, p, &s, &t);
+        c += t;
+    }
+    return s + c;
+}
+
+/* Im(conj(p) q) to about 1 ulp: both products kept exactly. */
+static phf_real cross_exact(phf_vec2 p, phf_vec2 q)
+{
+    phf_real a, ea, b, eb, s, es;
+    two_prod(p.x, q.y, &a, &ea);
+    two_prod(p.y, q.x, &b, &eb);
+    two_sum(a, -b, &s, &es);
+    return s + (es + (ea - eb));
+}
+
+/* A base at t0 ~ x in (0, 1) (rounded to a multiple of 2^-52, so that 1 -
+ * t0 is exact): w(t0) = (1 - t0)^2 w0 + 2 t0 (1 - t0) w1 + t0^2 w2 and
+ * w'(t0) = 2 ((w1 - w0)(1 - t0) + (w2 - w1) t0), with the products of
+ * the basis and the differences of the data kept exactly; N(t0) and
+ * N'(t0) from those (N relative to |w| |w'|: near a zero of w far better
+ * than from kn, whose own rounding is relative to |kn|).  0 if not finite
+ * (no base then). */
+static int energy_base_inside(energy_base *e, phf_real x, const phf_vec2 w[3], phf_vec2 a)
+{
+    phf_real t0 = (x + PHF_R(1.0)) - PHF_R(1.0), s = PHF_R(1.0) - t0;
+    phf_real h[3], l[3], m[3], dh[2], dl[2], st[2], v[4];
+    phf_vec2 wt, bt;
+    int k;
+    two_prod(s, s, &h[0], &l[0]);
+    two_prod(t0, s, &h[1], &l[1]);
+    h[1] *= PHF_R(2.0); l[1] *= PHF_R(2.0);
+    two_prod(t0, t0, &h[2], &l[2]);
+    st[0] = s; st[1] = t0;
+    for (k = 0; k < 2; ++k) {
+        m[0] = k ? w[0].y : w[0].x; m[1] = k ? w[1].y : w[1].x; m[2] = k ? w[2].y : w[2].x;
+        v[k] = dd_dot(h, l, m, 3);
+        two_sum(m[1], -m[0], &dh[0], &dl[0]);
+        two_sum(m[2], -m[1], &dh[1], &dl[1]);
+        v[2 + k] = PHF_R(2.0) * dd_dot(dh, dl, st, 2);
+    }
+    for (k = 0; k < 4; ++k)
+        if (!phf_isfinite(v[k])) return 0;
+    wt = phf_v2(v[0], v[1]);
+    bt = phf_v2(v[2], v[3]);
+    energy_base_set(e, t0, wt, bt, phf_v2_cross(wt, bt), PHF_R(2.0) * phf_v2_cross(wt, a));
+    return 1;
+}
+
+/* The expansions about 0, 1 and the zeros z (nz of them) inside (0, 1)
+ * with |Im z| < 0.25 (farther, the power form about an end is well
+ * conditioned). */
+static energy_poly energy_poly_of(const phf_vec2 w[3], const phf_vec2 *z, int nz)
 {
     energy_poly e;
-    e.c = w[0];
-    e.b = phf_v2_scale(phf_v2_sub(w[1], w[0]), PHF_R(2.0));
+    phf_real *kn = e.kn;
+    int i;
     e.a = phf_v2_add(phf_v2_sub(w[0], phf_v2_scale(w[1], PHF_R(2.0))), w[2]);
-    /* Im(conj(a t^2 + b t + c) (2 a t + b)) */
-    e.n2 = -phf_v2_cross(e.a, e.b);
-    e.n1 = PHF_R(2.0) * phf_v2_cross(e.c, e.a);
-    e.n0 = phf_v2_cross(e.c, e.b);
+    kn[0] = PHF_R(2.0) * cross_exact(w[0], w[1]);
+    kn[1] = cross_exact(w[0], w[2]);
+    kn[2] = PHF_R(2.0) * cross_exact(w[1], w[2]);
+    energy_base_set(&e.base[0], PHF_R(0.0), w[0], phf_v2_scale(phf_v2_sub(w[1], w[0]), PHF_R(2.0)), kn[0],
+                    PHF_R(2.0) * (kn[1] - kn[0]));
+    energy_base_set(&e.base[1], PHF_R(1.0), w[2], phf_v2_scale(phf_v2_sub(w[2], w[1]), PHF_R(2.0)), kn[2],
+                    PHF_R(2.0) * (kn[2] - kn[1]));
+    e.nb = 2;
+    for (i = 0; i < nz; ++i)
+        if (z[i].x > PHF_R(0.0) && z[i].x < PHF_R(1.0) && phf_fabs(z[i].y) < PHF_R(0.25))
+            e.nb += energy_base_inside(&e.base[e.nb], z[i].x, w, e.a);
+    /* |a| and a's rounding (2 ulp of the terms' moduli, counted as 1 of
+     * PH_GK_ROUND's); n2 = N'' / 2 and its */
+    e.ma = phf_v2_norm(e.a) + PHF_R(0.5) * (e.base[0].mw + PHF_R(2.0) * phf_v2_norm(w[1]) + e.base[1].mw);
+    e.n2 = (kn[0] - PHF_R(2.0) * kn[1]) + kn[2];
+    e.mn = phf_fabs(e.n2) + PHF_R(0.5) * (phf_fabs(kn[0]) + PHF_R(2.0) * phf_fabs(kn[1]) + phf_fabs(kn[2]));
     return e;
 }
 
-/* 4 N^2 / sigma^3 from N and the real and imaginary parts of w; -1 if
- * sigma = 0. */
-static inline phf_real density_of(phf_real vx, phf_real vy, phf_real n)
+/* sigma and 4 N^2 / sigma^3 (-1 if sigma = 0) at a node; adds 1 / sigma^3
+ * to *inv and keeps the least sigma in *smin, for gk15's rounding bound. */
+static inline phf_real density_of(phf_real vx, phf_real vy, phf_real n, phf_real wt, phf_real *inv, phf_real *smin)
 {
-    phf_real sig = vx * vx + vy * vy;
+    phf_real sig = vx * vx + vy * vy, r;
     if (!(sig > PHF_R(0.0))) return PHF_R(-1.0);
-    return PHF_R(4.0) * n * n / (sig * sig * sig);
+    r = PHF_R(1.0) / (sig * sig * sig);
+    *inv += wt * r;
+    if (sig < *smin) *smin = sig;
+    return PHF_R(4.0) * n * n * r;
 }
 
-/* K15 and |K15 - G7| on [lo, hi]; -1 if sigma vanished at a node.  The
- * nodes come in pairs c -+ d about the centre c, so w and N are expanded
- * there once: w(c -+ d) = (w(c) + a d^2) -+ w'(c) d and likewise N, the
- * even part shared by the pair (5 products a pair for w and N instead of
- * 12).  sigma is still |w|^2 from w itself, so that it keeps its relative
- * accuracy near a zero of w, where the density peaks. */
-static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, phf_real *err)
+/* The rounding of a node's w and N relative to their majorants below: 1
+ * ulp, a first-order estimate, not a worst case (a and b are rounded by
+ * up to 2 and 1 ulp, the Horner step and the pair's expansion add a few
+ * more, of random signs that seldom align; the majorants, taken at the
+ * panel's far end, already exceed the terms).  With 4 ulp, random
+ * segments at rtol 1e-12 whose error was ~4e-15 were refused. */
+#define PH_GK_ROUND PHF_R(4.0 * 2.220446049250313e-16)
+#define PH_GK_ARITH PHF_R(16.0 * 2.220446049250313e-16)
+
+/* K15 and |K15 - G7| on [lo, hi] plus a bound of K15's rounding; -1 if
+ * sigma vanished at a node.  In the coordinate u = t - t0 of the nearer
+ * end (exact: lo - 1 for lo >= 1/2), with centre c and half width h, the
+ * nodes come in pairs c -+ d, so w and N are expanded there once: w(c -+
+ * d) = (w(c) + a d^2) -+ w'(c) d and likewise N, the even part shared by
+ * the pair (5 products a pair for w and N instead of 12).  sigma is still
+ * |w|^2 from w itself.  The rounding bound: each node's w is off by at
+ * most dw = 16 ulp of ma r^2 + mb r + mw (r = |c| + h, every term of the
+ * expansion by its majorant), so sigma by a relative es <= 2 sqrt(2) rho
+ * + 2 rho^2 (rho = dw / sqrt(min sigma)) and sigma^-3 by 3 es / (1 -
+ * es)^4; N by dn = 16 ulp of its majorant, so 4 N^2 by at most 4 (2 |N|
+ * dn + dn^2), whose weighted sum over the nodes Cauchy-Schwarz bounds by
+ * the sum S of the weighted 1 / sigma^3 and K15 alone.  Where rho > 1/16
+ * (a zero of w nearer a node than the data resolve, inside [0, 1]) the
+ * values mean nothing: the bound is +inf. */
+static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, phf_real *err, phf_real *rnd)
 {
-    phf_real c = PHF_R(0.5) * (lo + hi), h = PHF_R(0.5) * (hi - lo);
-    phf_real wx = (e->a.x * c + e->b.x) * c + e->c.x, wy = (e->a.y * c + e->b.y) * c + e->c.y;
-    phf_real dx = PHF_R(2.0) * e->a.x * c + e->b.x, dy = PHF_R(2.0) * e->a.y * c + e->b.y;
-    phf_real n = (e->n2 * c + e->n1) * c + e->n0, dn = PHF_R(2.0) * e->n2 * c + e->n1;
-    phf_real fc = density_of(wx, wy, n);
-    phf_real sk, sg;
+    const energy_base *p = &e->base[lo + hi > PHF_R(1.0)];
+    phf_real ul, uh, mid = PHF_R(0.5) * (lo + hi);
     int j;
+    for (j = 2; j < e->nb; ++j)
+        if (phf_fabs(mid - e->base[j].t0) < phf_fabs(mid - p->t0)) p = &e->base[j];
+    ul = lo - p->t0;
+    uh = hi - p->t0;
+    phf_real c = PHF_R(0.5) * (ul + uh), h = PHF_R(0.5) * (uh - ul);
+    phf_real wx = (e->a.x * c + p->b.x) * c + p->w.x, wy = (e->a.y * c + p->b.y) * c + p->w.y;
+    phf_real dx = PHF_R(2.0) * e->a.x * c + p->b.x, dy = PHF_R(2.0) * e->a.y * c + p->b.y;
+    phf_real n = (e->n2 * c + p->dn) * c + p->n0, dn = PHF_R(2.0) * e->n2 * c + p->dn;
+    phf_real si = PHF_R(0.0), smin = HUGE_VAL;
+    phf_real fc = density_of(wx, wy, n, gk_wk[7], &si, &smin);
+    phf_real sk, sg, r, dw, dnn, rho, es, rs;
     if (fc < PHF_R(0.0)) return -1;
     sk = gk_wk[7] * fc;
     sg = gk_wg[3] * fc;
@@ -862,55 +1011,129 @@ static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, p
         phf_real d = h * gk_x[j], d2 = d * d;
         phf_real ex = wx + e->a.x * d2, ey = wy + e->a.y * d2, en = n + e->n2 * d2;
         phf_real ox = dx * d, oy = dy * d, on = dn * d;
-        phf_real f1 = density_of(ex - ox, ey - oy, en - on), f2 = density_of(ex + ox, ey + oy, en + on);
+        phf_real f1 = density_of(ex - ox, ey - oy, en - on, gk_wk[j], &si, &smin);
+        phf_real f2 = density_of(ex + ox, ey + oy, en + on, gk_wk[j], &si, &smin);
         if (f1 < PHF_R(0.0) || f2 < PHF_R(0.0)) return -1;
         sk += gk_wk[j] * (f1 + f2);
         if (j % 2 == 1) sg += gk_wg[j / 2] * (f1 + f2);
     }
     *k15 = sk * h;
     *err = phf_fabs((sk - sg) * h);
+    r = phf_fabs(c) + h;
+    dw = PH_GK_ROUND * ((e->ma * r + p->mb) * r + p->mw);
+    dnn = PH_GK_ROUND * ((e->mn * r + phf_fabs(p->dn)) * r + phf_fabs(p->n0));
+    rho = dw / phf_sqrt(smin);
+    if (!(rho <= PHF_R(0.0625))) { *err = *rnd = (phf_real)HUGE_VAL; return 0; }
+    es = (PHF_R(2.0) + rho) * rho;
+    rs = PHF_R(3.0) * es / ((PHF_R(1.0) - es) * (PHF_R(1.0) - es) * (PHF_R(1.0) - es) * (PHF_R(1.0) - es));
+    si *= h;
+    *rnd = (PHF_R(1.0) + rs) * PHF_R(4.0) * dnn * (phf_sqrt(si * *k15) + dnn * si) + (rs + PH_GK_ARITH) * *k15;
+    *err += *rnd;
     return 0;
 }
 
 #define PH_GK_MAX_INTERVALS PHF_PH5_ENERGY_PANELS
-/* Grading towards a zero x + i y of w: breakpoints x +- y 3^k, k >= 0,
- * at most this many per side (3^13 > 1e6: panels down to y = 1e-6 wide
- * from an interval of width 1). */
-#define PH_GK_GRADE_STEPS 13
+/* Grading towards a zero of w: breakpoints 3^k rho from its nearest point
+ * of [0, 1], k >= 0, at most this many per side (3^19 > 1e9: panels down
+ * to rho = 1e-9 wide from an interval of width 1). */
+#define PH_GK_GRADE_STEPS 19
+/* The finest grading: a zero nearer [0, 1] than this makes a peak no
+ * panel would see (the quadrature's *err is then +inf). */
+#define PH_GK_RHO_MIN PHF_R(1e-9)
 
-/* Breakpoints in (0, 1) of a mesh graded geometrically towards the real
- * parts of the zeros of w: every panel [x + y 3^k, x + y 3^(k+1)] has its
- * centre at least its width away from the pole x + i y, so that a pole
+/* Breakpoints in (0, 1) of a mesh graded geometrically towards each zero
+ * z = x + i y of w near [0, 1]: for x inside, x +- |y| 3^k; for x outside,
+ * from the nearer end p inwards, p -+ |z - p| 3^k (the peak of a zero
+ * just outside sits at the end, as wide as its distance).  Every panel
+ * then has its centre at least its width from the pole, so that a pole
  * never sits inside the Bernstein ellipse of ratio 2 + sqrt(3) of its
- * panel and K15 converges there from the start.  Ascending; returns the
- * count (at most 4 (PH_GK_GRADE_STEPS + 1)). */
-static int graded_breaks(const phf_vec2 w[3], phf_real *bp)
+ * panel and K15 converges there from the start (a first panel from the
+ * end: 1.1 widths at worst, ratio 2.2 + 2).  Ascending; returns the count
+ * (at most 4 (PH_GK_GRADE_STEPS + 1)); *fine = 0 if a zero is nearer [0,
+ * 1] than PH_GK_RHO_MIN or than 4 dz[i], a bound of its rounding. */
+static int graded_breaks(const phf_vec2 *z, int nz, const phf_real *dz, phf_real *bp, int *fine)
 {
-    phf_vec2 z[2];
-    int nz = w_zeros(w, z), n = 0, i, j, side, k;
+    int n = 0, i, j, side, k;
+    *fine = 1;
     for (i = 0; i < nz; ++i) {
-        phf_real x = z[i].x, y = phf_fabs(z[i].y);
-        /* Far from [0, 1] (or below y = 1e-6 width resolution): skip or clamp. */
-        if (x < -PHF_R(1.0) || x > PHF_R(2.0) || y >= PHF_R(0.5)) continue;
-        if (y < PHF_R(1e-6)) y = PHF_R(1e-6);
+        phf_real x = z[i].x, p = phf_min(phf_max(x, PHF_R(0.0)), PHF_R(1.0));
+        phf_real rho = phf_v2_norm(phf_v2(x - p, z[i].y));
+        if (!(rho < PHF_R(0.5))) continue;   /* far from [0, 1] (or not finite) */
+        /* a zero not resolved to a quarter of its distance: the graded
+         * panels may miss its peak */
+        if (rho < PH_GK_RHO_MIN || !(dz[i] <= PHF_R(0.25) * rho)) *fine = 0;
+        if (rho < PH_GK_RHO_MIN) rho = PH_GK_RHO_MIN;
         for (side = -1; side <= 1; side += 2) {
-            phf_real d = y;
+            phf_real d = rho;
             for (k = 0; k <= PH_GK_GRADE_STEPS; ++k, d *= PHF_R(3.0)) {
-                phf_real t = x + (phf_real)side * d;
-                if (t > PHF_R(0.0) && t < PHF_R(1.0)) bp[n++] = t;
-                if (d > PHF_R(1.0)) break;
+                phf_real t = p + (phf_real)side * d;
+                if (!(t > PHF_R(0.0) && t < PHF_R(1.0))) break;
+                bp[n++] = t;
             }
         }
     }
-    /* Insertion sort (n <= 56), then drop near-duplicates. */
+    /* Insertion sort (n <= 80), then drop near-duplicates (of nearly
+     * double zeros; far below the finest panel). */
     for (i = 1; i < n; ++i) {
         phf_real v = bp[i];
         for (j = i - 1; j >= 0 && bp[j] > v; --j) bp[j + 1] = bp[j];
         bp[j + 1] = v;
     }
     for (i = 0, j = 0; i < n; ++i)
-        if (j == 0 || bp[i] - bp[j - 1] > PHF_R(1e-9)) bp[j++] = bp[i];
+        if (j == 0 || bp[i] - bp[j - 1] > PHF_R(1e-12)) bp[j++] = bp[i];
     return j;
+}
+
+/* The distance of z from [0, 1]. */
+static phf_real unit_dist(phf_vec2 z)
+{
+    phf_real p = phf_min(phf_max(z.x, PHF_R(0.0)), PHF_R(1.0));
+    return phf_v2_norm(phf_v2(z.x - p, z.y));
+}
+
+/* How far rounding may have moved the zeros dz[i] of w = a (t - z1)(t - z2)
+ * (w_zeros, energy_closed), by the discriminant b^2 - 4 a c, which is
+ * off by del ~ 4 ulp of |b|^2 + 4 |a c| (4 |w1 - w0|^2 + 4 |a| |w0|): its
+ * root |a| |z1 - z2| and q (w_factor) by at most dq = min(del / |root|,
+ * sqrt(del)), the zero q / a of larger modulus by dq / |a|, the other, c
+ * / q, by its own modulus times dq / |q|; a factor 2 to spare.  Nearly
+ * double zeros are resolved only to ~ sqrt(ulp); a far zero does not
+ * disturb the near one. */
+static void zeros_moved(const phf_vec2 w[3], phf_vec2 a, const phf_vec2 z[2], phf_real dz[2])
+{
+    /* l1 norms above, max norms below: no square root but where the pair
+     * is nearly double (min by the comparison) */
+    phf_vec2 d = phf_v2_sub(w[1], w[0]), s = phf_v2_sub(z[0], z[1]);
+    phf_real na = cx_l1(a), ra = phf_max(phf_fabs(a.x), phf_fabs(a.y)), rs = ra * phf_max(phf_fabs(s.x), phf_fabs(s.y));
+    phf_real del = PHF_R(32.0 * 2.220446049250313e-16) * (cx_l1(d) * cx_l1(d) + na * cx_l1(w[0]));
+    phf_real zm = ra * phf_max(phf_max(phf_fabs(z[0].x), phf_fabs(z[0].y)), phf_max(phf_fabs(z[1].x), phf_fabs(z[1].y)));
+    /* dz_i = dq |z_i| / (|a| max |z|), dq = min(del / rs, sqrt(del)): one division */
+    phf_real k = (del > rs * rs ? phf_sqrt(del) * rs : del) / (rs * zm);
+    dz[0] = k * cx_l1(z[0]);
+    dz[1] = k * cx_l1(z[1]);
+}
+
+/* The zeros of w that grade the panels (w_zeros), and dz, how far
+ * rounding may have moved them (zeros_moved).  Where that is coarser than
+ * a quarter of their distance from [0, 1] but the pair, spread included,
+ * lies within a quarter of that distance of its mean -b / 2a (accurate:
+ * no cancellation), the mean stands for both: one peak. */
+static int grading_zeros(const phf_vec2 w[3], phf_vec2 z[2], phf_real dz[2])
+{
+    phf_vec2 a = phf_v2_add(phf_v2_sub(w[0], phf_v2_scale(w[1], PHF_R(2.0))), w[2]), d = phf_v2_sub(w[1], w[0]), m;
+    phf_real aa = phf_v2_dot(a, a), r0, r1;
+    int nz = w_zeros(w, z);
+    dz[0] = dz[1] = PHF_R(0.0);
+    if (nz < 2) return nz;
+    zeros_moved(w, a, z, dz);
+    r0 = unit_dist(z[0]);
+    r1 = unit_dist(z[1]);
+    if ((r0 >= PHF_R(0.5) || dz[0] <= PHF_R(0.25) * r0) && (r1 >= PHF_R(0.5) || dz[1] <= PHF_R(0.25) * r1)) return 2;
+    m = phf_v2_scale(phf_v2(d.x * a.x + d.y * a.y, d.y * a.x - d.x * a.y), -PHF_R(1.0) / aa);   /* -d / a */
+    if (!(phf_v2_norm(phf_v2_sub(z[0], z[1])) + dz[0] + dz[1] <= PHF_R(0.25) * unit_dist(m))) return 2;
+    z[0] = m;
+    dz[0] = PHF_R(0.0);
+    return 1;
 }
 
 PHF_STATIC_ASSERT(sizeof(((phf_ph5_energy_scratch *)0)->bp) >= 4 * (PH_GK_GRADE_STEPS + 1) * sizeof(phf_real),
@@ -943,18 +1166,21 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
                                           phf_ph5_energy_scratch *scratch)
 {
     phf_real *lo, *hi, *val, *er;
-    phf_real total, etotal, floor_e;
+    phf_real total, etotal, floor_e, rnd, r2, dz[2], rtot = PHF_R(0.0);
     energy_poly ep;
+    phf_vec2 z[2];
     phf_status st;
-    int n, nb, i;
+    int n, nb, i, nz, fine;
     if ((st = energy_args(seg, rtol, energy, scratch, &floor_e)) != PHF_OK) return st;
     lo = scratch->lo; hi = scratch->hi; val = scratch->val; er = scratch->er;
-    ep = energy_poly_of(seg->w);
-    nb = graded_breaks(seg->w, scratch->bp);
+    nz = grading_zeros(seg->w, z, dz);
+    ep = energy_poly_of(seg->w, z, nz);
+    nb = graded_breaks(z, nz, dz, scratch->bp, &fine);
     for (n = 0; n <= nb; ++n) {
         lo[n] = n == 0 ? PHF_R(0.0) : scratch->bp[n - 1];
         hi[n] = n == nb ? PHF_R(1.0) : scratch->bp[n];
-        if (gk15(&ep, lo[n], hi[n], &val[n], &er[n]) != 0) return PHF_E_DEGENERATE;
+        if (gk15(&ep, lo[n], hi[n], &val[n], &er[n], &rnd) != 0) return PHF_E_DEGENERATE;
+        rtot += rnd;
     }
     for (;;) {
         int worst = 0;
@@ -965,8 +1191,12 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
             etotal += er[i];
             if (er[i] > er[worst]) worst = i;
         }
+        if (!fine) etotal = (phf_real)HUGE_VAL;
         if (etotal <= rtol * (total + floor_e)) break;
-        if (n >= PH_GK_MAX_INTERVALS) {
+        /* Halving does not shrink the rounding (a property of where the
+         * panels are): where that of the first panels, or of the two
+         * newest, alone exceeds the tolerance, stop. */
+        if (n >= PH_GK_MAX_INTERVALS || !fine || !(rtot <= rtol * (total + floor_e))) {
             *energy = total;
             if (err) *err = etotal;
             return PHF_E_NO_CONVERGENCE;
@@ -975,9 +1205,10 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
         mid = PHF_R(0.5) * (lo[worst] + hi[worst]);
         lo[n] = mid; hi[n] = hi[worst];
         hi[worst] = mid;
-        if (gk15(&ep, lo[worst], hi[worst], &val[worst], &er[worst]) != 0
-            || gk15(&ep, lo[n], hi[n], &val[n], &er[n]) != 0)
+        if (gk15(&ep, lo[worst], hi[worst], &val[worst], &er[worst], &rnd) != 0
+            || gk15(&ep, lo[n], hi[n], &val[n], &er[n], &r2) != 0)
             return PHF_E_DEGENERATE;
+        rtot = rnd + r2;
         ++n;
     }
     *energy = total;
@@ -1122,6 +1353,14 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
     return 0;
 }
 
+/* The closed form's error bound per unit of the moduli sum: 16 ulp.  4
+ * sufficed over the 39 000 segments of the paper plans of poses 1 and 4
+ * (the error at most 0.38 of it), but nearly linear preimages reached
+ * 1.43 times it (4 of 396 000 random ones, found in review); 16 leave a
+ * factor of 2.8 over the worst seen.  tests/test_ph.c checks it against
+ * the quadrature, those preimages included. */
+#define PH_CLOSED_ERR PHF_R(16.0 * 2.220446049250313e-16)
+
 /* With w = a (t - z1)(t - z2), the density on the real line is the rational
  * function 4 N^2 / sigma^3 = -(w' wb - w wb')^2 / (w wb)^3, wb(t) =
  * conj(a) (t - conj z1)(t - conj z2), with triple poles at z1, z2 and their
@@ -1147,7 +1386,7 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
 static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
     phf_vec2 a, q, c, z[2];
-    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2];
+    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2], dz[2];
     int i, near[2];
     w_factor(w, &a, &q, &c);
     aa = phf_v2_dot(a, a);
@@ -1224,19 +1463,18 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
     for (i = 0; i < 2; ++i)
         if (near[i]) { *energy += ne[i]; sa += PHF_R(8.0) * nsa[i]; kapa[i] *= PHF_R(8.0); }
     sa += PHF_R(0.25) * (kapa[0] + kapa[1]) * (phf_fabs(lg) + PHF_R(1.0));
+    /* Nearly double zeros are much worse: rounding moves them by up to dz
+     * (zeros_moved), the energy by ~5 dz / |y| of itself (dz has a factor
+     * 8 over a first-order estimate, so 1 here; counted in units of the
+     * 16 ulp of PH_CLOSED_ERR).  Without it, a pair 1.9e-6 apart at 1.4e-5
+     * from the axis (tests/test_ph.c) had a bound 10x too small. */
+    zeros_moved(w, a, z, dz);
     for (i = 0; i < 2; ++i)
-        sa += PHF_R(64.0) * phf_fabs(*energy) * (PHF_R(1.0) + cx_n1(z[i])) / phf_fabs(z[i].y);
+        sa += phf_fabs(*energy) * (PHF_R(64.0) * (PHF_R(1.0) + cx_n1(z[i])) + dz[i] / PH_CLOSED_ERR) / phf_fabs(z[i].y);
     *sum_abs = sa;
     return phf_isfinite(*energy) && phf_isfinite(*sum_abs) ? 0 : -1;
 }
 
-/* The closed form's error bound per unit of the moduli sum: 16 ulp.  4
- * sufficed over the 39 000 segments of the paper plans of poses 1 and 4
- * (the error at most 0.38 of it), but nearly linear preimages reached
- * 1.43 times it (4 of 396 000 random ones, found in review); 16 leave a
- * factor of 2.8 over the worst seen.  tests/test_ph.c checks it against
- * the quadrature, those preimages included. */
-#define PH_CLOSED_ERR PHF_R(16.0 * 2.220446049250313e-16)
 /* The closed form is used only where its bound is within this relative
  * accuracy (and within rtol); elsewhere the quadrature below.  1e-7: the
  * bound is truthful below 1e-6 (tests/test_ph.c), and 1e-9 sent 5 % more

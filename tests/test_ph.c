@@ -1017,6 +1017,113 @@ START_TEST(bending_energy_closed_form_near_the_axis)
 }
 END_TEST
 
+/* Nearly double zeros of w close to the real axis (1e-9 .. 1e-2 from it),
+ * just outside [0, 1] (1e-9 .. 1e-2 past an end) and inside it, with a
+ * random factor: { w0, w1, w2, E }, E from mpmath at 40 digits with the
+ * zeros' real parts and a grading towards them as breakpoints, two rules
+ * agreeing to 1e-20 (tests/tools/energy_truth.py 1 48 prints this
+ * table).  The first row is review 3's case (zeros 1.0000304 - 5.9e-6 i,
+ * 1.0000310 - 1.4e-6 i), where the quadrature was off by 5.6e-3 with an
+ * estimate of 5e-8: the power form about 0 cancelled at t ~ 1 to a few
+ * per cent of N. */
+static const double near_double_cases[][7] = {
+        { -0x1.591760dc28389p-2, 0x1.2bb80c2e65143p-1, -0x1.134ca53578000p-17, 0x1.422970ec38000p-16, -0x1.9191d00000000p-33, 0x1.5672200000000p-31, 2.4608538885309587e+21 },
+        { -0x1.94eb487684e52p-47, 0x1.4050decd7ab62p-47, -0x1.58924a307ce74p-23, 0x1.6a01e13964c3bp-23, -0x1.19116357fcfcdp+1, 0x1.89c4aa2abde5bp+1, 3.5878089712445654e+33 },
+        { -0x1.8f4c6e707e3f1p-18, -0x1.5da40ef964542p-18, -0x1.b419c5ce7dec1p-9, -0x1.7ddd41d88a9d7p-9, -0x1.dc4b732ab3dcap+0, -0x1.a10eb6f13d2bcp+0, 1.2246896109886758e+2 },
+        { -0x1.0d705beac66cep-5, -0x1.28a409c0df38cp-6, 0x1.82f7ea21dd0acp-6, 0x1.aa093c27d2c00p-7, -0x1.15e1d87e9bcc1p-6, -0x1.31efdac5e82afp-7, 6.0032601599387735e+38 },
+        { 0x1.8253aed5681d5p-21, -0x1.81e8263872aa1p-20, 0x1.8c55944f1ec35p-13, -0x1.95586ddcb98f0p-12, 0x1.966a7ec01e375p-5, -0x1.a9b78573c1dd8p-4, 2.0846998452555636e+10 },
+        { -0x1.655e0bf6d5c6bp+1, 0x1.da522753506cep+0, -0x1.55e6b76daefd5p-7, 0x1.c5c8adb8964d1p-8, -0x1.471abcf139f1ap-15, 0x1.b222d71797899p-16, 2.5348914306571255e+1 },
+        { 0x1.c83419e8e81fap-6, -0x1.73cb7bbff7246p-8, -0x1.379cda6e07741p-5, 0x1.d151edac406c4p-8, 0x1.a992db7ac0139p-5, -0x1.20cc7d39c39e1p-7, 5.2208177512286662e+14 },
+        { 0x1.784c147284fd9p-28, -0x1.6ad47260f99dbp-31, 0x1.68465b2cc1f62p-16, 0x1.a7f7e0d8b8e2ap-13, -0x1.dbad9dd89dc3cp+2, 0x1.5611599e42782p-1, 9.7748797267491085e+21 },
+        { 0x1.2ca5e015b5587p-2, -0x1.f69ce49eb09e0p-1, -0x1.8117870d7c818p-21, -0x1.f8dbb7bbe733cp-23, -0x1.48cd3d22dacb2p-43, 0x1.252e8ee845d43p-41, 4.0057584317433214e+31 },
+        { 0x1.7b42be7ecdbdap-4, -0x1.f388c767f5d15p-2, -0x1.975f38caceba9p-4, 0x1.0c32d72aada80p-1, 0x1.b59119cd8f810p-4, -0x1.1ffd7cb6e9c3cp-1, 6.5674485776762886e+24 },
+        { 0x1.6857bd6fdb0c2p-1, 0x1.2eeca79244545p+2, -0x1.d6c34b034bfe1p-20, 0x1.2be19e26e7622p-22, -0x1.f0faab7f27672p-44, -0x1.6dc1c571ad914p-41, 4.7718860666816021e+31 },
+        { -0x1.414b10bc68e3cp-39, 0x1.4a3df1e48ab02p-38, -0x1.8961a686c54d1p-21, 0x1.61c9f208bdf96p-19, -0x1.0312dc74858b8p-3, 0x1.6d81bc103daa9p+0, 1.4558874691653335e+27 },
+        { -0x1.bdab154f7442ep-3, -0x1.ae34b53b28c55p-3, 0x1.ba0fe23fa2c4bp-3, 0x1.aaca317b943a5p-3, -0x1.b67c275772138p-3, -0x1.a7669f3870909p-3, 5.1285147912376988e+25 },
+        { 0x1.df796e5c15676p-19, 0x1.25dc7598fc8aap-17, 0x1.d30301b0c1095p-8, -0x1.caf49339f15c2p-9, -0x1.b768ab34cbe5fp+1, -0x1.689e5eae6c242p+2, 8.4954018947931475e+13 },
+        { 0x1.0ec7afc55c3cbp+0, 0x1.cc276850e0864p-5, -0x1.9a6e7ec87eeeep-17, -0x1.413bba7bf6a84p-15, -0x1.79e61c9010c93p-30, 0x1.305c2ada565dcp-30, 1.5922080008680217e+23 },
+        { 0x1.3afeb90a2a07ep-3, -0x1.abbf1a3f64bf9p-3, -0x1.9baafcddd43a4p-3, 0x1.1782f605dace7p-2, 0x1.0d0148da3710bp-2, -0x1.6d4b62cd34429p-2, 4.363888081756011e+41 },
+        { 0x1.489f2683321fdp-37, 0x1.86433cf70714dp-38, 0x1.f664b82ba178cp-19, 0x1.313ae82803b02p-19, 0x1.7ff920a52c549p+0, 0x1.dd44c518146efp-1, 7.9918059249128209e+23 },
+        { 0x1.5dc709477a196p-3, 0x1.3b41509faea9fp-3, -0x1.9d34f59ab3000p-23, 0x1.8bd296bc62888p-18, -0x1.057c873fb0cefp-33, 0x1.9c315f69347bcp-34, 3.1161413154994813e+24 },
+        { 0x1.1730207b70b5fp-5, 0x1.52ae7c8623769p-9, -0x1.95aa64d4bab92p-2, -0x1.ec1c5146997bbp-6, 0x1.26b852d3dd3eap+2, 0x1.6585ddd24f463p-2, 3.956930813279489e+41 },
+        { 0x1.8048404c2edf8p-43, 0x1.ff7ce8f417e46p-43, -0x1.4fa1efc6993c4p-23, 0x1.049ccf41f5bcfp-23, -0x1.61a206f517202p-4, -0x1.b78c8aa85296ap-4, 6.5583432793888581e+31 },
+        { -0x1.ec694b759e4f6p-1, 0x1.aacb72c93991bp-3, -0x1.3ea2ebc91d192p-15, 0x1.149e0b5720e59p-17, -0x1.9c6018fbcdcdfp-30, 0x1.6690d31c059dcp-32, 2.6819697807321615e+15 },
+        { -0x1.5b1e15a4b2628p-8, 0x1.a32935ec5557ap-6, 0x1.06a06619c3952p-7, -0x1.3d2257c79c370p-5, -0x1.8d6713664900bp-7, 0x1.dfe1fe9bc9a18p-5, 2.2093624918019846e+46 },
+        { -0x1.bd71db8310884p-16, -0x1.7a49cfd3efe30p-20, -0x1.f198eda0b8c4ep-9, 0x1.898fea79b0f8cp-10, -0x1.b7c8f628d7e98p-2, 0x1.d8c02859f2576p-2, 9.4263309023107311e+10 },
+        { 0x1.993c757fb62a9p-1, -0x1.1eab6bc76ab80p+3, 0x1.166ab5bce0e06p-20, -0x1.8c0352cad9bffp-17, 0x1.7abeaa02d5986p-40, -0x1.1187e9ecf4d14p-36, 1.2610048270703845e+22 },
+        { 0x1.30d0df011e66ap-8, -0x1.6d137cff087f4p-4, -0x1.c5eade9817b5fp-7, 0x1.10885b09df05fp-2, 0x1.51f9556d79eccp-5, -0x1.96e56b273714ap-1, 7.4944632547076094e+23 },
+        { -0x1.56fe3ac6276dcp-46, 0x1.6986c841d9499p-47, -0x1.e29685c0d1ccap-25, -0x1.4ccdc4dd401d6p-24, 0x1.131cd323d5576p-2, -0x1.3d20be0b80ec2p-2, 5.5267355444857142e+34 },
+        { 0x1.7e4013f1f605ep-20, 0x1.309dad6f528aap-22, 0x1.c8628ed1b37a7p-12, 0x1.224ef65430db2p-12, 0x1.bcddff587a30ep-4, 0x1.2e4c152967d63p-3, 5.3280181213808727e+13 },
+        { 0x1.fe05137bba3bdp-3, -0x1.10a78d1a7f7d1p-3, -0x1.6f064e1aa1ad9p-3, 0x1.886319f5077ebp-4, 0x1.081f0ab56a151p-3, -0x1.1a596fdc7091cp-4, 5.3759151069003565e+26 },
+        { 0x1.f0d5fdcf5bc35p-23, -0x1.65fae07f243b9p-23, -0x1.185b30fefdfb6p-12, -0x1.8569abebedc65p-12, -0x1.31374e45e6651p-1, 0x1.b720054fc8d08p-2, 1.5507758535291631e+17 },
+        { 0x1.247f826901a1ep-16, -0x1.e6a90aa234311p-17, 0x1.37be770e2f885p-8, -0x1.03581bf2af975p-8, 0x1.4c419b53949c7p+0, -0x1.14697fccf787ep+0, 4.6768204501056159e+1 },
+        { -0x1.0d79ea1fb1e67p-5, -0x1.9b9f1e60f28d6p-6, 0x1.da81b1c203c6ep-2, 0x1.6a64bd62cb062p-2, -0x1.a1c457a814f0cp+2, -0x1.3f0d8c1facc5ep+2, 1.4804682734331136e+30 },
+        { 0x1.465479f6d77c2p-26, 0x1.ddbf32864b014p-24, -0x1.8342e7dbf29e2p-12, 0x1.0d3af9ca7a6f9p-14, -0x1.bc1d2d61bb477p-3, -0x1.39e936665fff3p+0, 2.0378577092840493e+18 },
+        { 0x1.62ade2105905ap-3, -0x1.05d4f65b5e310p-4, 0x1.a9377ea08fd55p-13, 0x1.b8cc33fe24ed8p-12, -0x1.0ed2c5dbe3346p-20, 0x1.4888dda992adap-21, 1.8502123626352925e+15 },
+        { 0x1.c093d6d91e272p-6, 0x1.321e044a92d99p-9, -0x1.10f478847835ap-4, -0x1.7489f84e0ef5bp-8, 0x1.4c2e47dd463aap-3, 0x1.c55f76226d579p-7, 2.4463759822729567e+41 },
+        { 0x1.6dc0ed10c390ep+2, 0x1.a81c2dfc6d69ep+0, 0x1.04283cbe47980p-20, -0x1.3898c47aa3f09p-20, -0x1.8616ca8be2066p-43, -0x1.842639eaf699ep-42, 9.1737218802093649e+31 },
+        { 0x1.0c186326b9603p-48, 0x1.5d76f8fcaf9b8p-48, 0x1.824871464f6a6p-26, 0x1.c641f9f37bfcfp-26, 0x1.149bfc58cecb4p-3, 0x1.25f363a5a0134p-3, 8.7936977865971469e+32 },
+        { -0x1.89f71bd896027p-4, -0x1.fb7e2d06b489ap-2, 0x1.02a78720e169ep-4, 0x1.4d30a4735550fp-2, -0x1.53a26f9abd83dp-5, -0x1.b581878b03f88p-3, 2.631360373634331e+41 },
+        { 0x1.acc2380e0a7c6p-19, 0x1.cf96f56d51b1fp-20, 0x1.6b4b3839f9046p-11, 0x1.88cc9c47b6f6ap-12, 0x1.33d30facb8f53p-3, 0x1.4cd18e40470ffp-4, 2.3603362715641647e+3 },
+        { -0x1.e50fcf3223402p-4, 0x1.8a6cf05505358p-4, 0x1.2cd019b833c9ap-13, 0x1.0be58a4242ef4p-12, 0x1.1ca112abb56c6p-21, -0x1.9351433d32ec9p-23, 9.2377735677899239e+15 },
+        { 0x1.9d20db7fe481fp-9, 0x1.3b543a08b369bp-7, -0x1.700bc996ad65bp-7, -0x1.18eb448f90b89p-5, 0x1.47e220ac335b3p-5, 0x1.f487284871107p-4, 5.1807987557088583e+43 },
+        { 0x1.dcbde35ed58c1p+1, 0x1.b7e25f7c53760p+0, 0x1.49429ecb3aed0p-19, -0x1.659c27e1c009ep-18, -0x1.0c471c1c55ab9p-37, -0x1.ece8dc39d8999p-39, 7.8131289353206363e+28 },
+        { -0x1.9d75a2055e54ap-3, 0x1.865936ad262a0p-2, -0x1.010a83121eb7fp-18, 0x1.8143a297f32efp-20, -0x1.3e79a868b9fa3p-35, -0x1.e9470a78f581cp-37, 8.7355839854132209e+25 },
+        { -0x1.4b423e919d3f5p-13, -0x1.3df1fdbce9f41p-2, 0x1.16c86015ffda2p-14, 0x1.0b9309b2b2fd3p-3, -0x1.d53d3d892818cp-16, -0x1.c25df8570b41cp-5, 1.8573031675089087e+44 },
+        { -0x1.f4f10b73747cap-1, 0x1.70d48f01e156ep+0, -0x1.87c48a0f39d30p-8, 0x1.2072b9d9c7bf8p-7, -0x1.32630e29b1262p-15, 0x1.c32b2c15af461p-15, 1.8395693180394273e-2 },
+        { 0x1.ecc30e5e95e46p-17, 0x1.6bf65c1483149p-18, -0x1.8b226ab56b5bcp-11, 0x1.0fe036c46a19fp-9, -0x1.2bee1de254a8fp-2, -0x1.ac5ad2a9a4b53p-4, 4.5336143239579274e+12 },
+        { 0x1.6ee616046a34dp-6, 0x1.1892a3709f545p-7, -0x1.31a525232202dp-3, -0x1.d3766160bc9c1p-5, 0x1.fd3c449f3291bp-1, 0x1.856b6ce9afb3ap-2, 1.095763820557138e+43 },
+        { -0x1.e4dcd03cf349cp-42, -0x1.d5a4ba822c090p-40, -0x1.e3a4bae156f89p-20, -0x1.34523c546e758p-19, -0x1.16d53bfca6f0fp+2, -0x1.2bbb0f8dc188fp+1, 2.2418145250471657e+29 },
+        { 0x1.1146defd47ae4p-23, 0x1.116667d3e38b4p-21, -0x1.1f448cb092f08p-12, 0x1.2ee9de33d0292p-14, -0x1.4f7b6f5e73d09p-5, -0x1.2d79768b75ffcp-3, 1.5036579528194913e+16 },
+};
+
+/* The quadrature is truthful there: at rtol 1e-5, 1e-10 and 1e-13 its
+ * *err covers the true error whether it converged or not, so on PHF_OK
+ * the value is within rtol; it converges on every case just outside
+ * [0, 1] and on those inside whose zeros double precision resolves (a
+ * pair not resolved to a quarter of its distance from the axis, nor as
+ * one peak, gets *err = +inf). */
+START_TEST(bending_energy_quadrature_near_double_zeros)
+{
+    static phf_ph5_energy_scratch sc;
+    static const double rt[3] = { 1e-5, 1e-10, 1e-13 };
+    int i, k, n = (int)(sizeof near_double_cases / sizeof near_double_cases[0]), ok[3] = { 0 }, outside = 0;
+    for (i = 0; i < n; ++i) {
+        const double *c = near_double_cases[i];
+        phf_ph5 seg;
+        double E = c[6], fl, e, err;
+        phf_status st;
+        ck_assert_ok(phf_ph5_from_preimage(phf_v2(0.0, 0.0), phf_v2(c[0], c[1]), phf_v2(c[2], c[3]), phf_v2(c[4], c[5]),
+                                           &seg));
+        fl = 1e-8 / seg.length;
+        for (k = 0; k < 3; ++k) {
+            st = phf_ph5_bending_energy_quad_ws(&seg, rt[k], &e, &err, &sc);
+            ck_assert_msg(st == PHF_OK || st == PHF_E_NO_CONVERGENCE, "case %d: status %d", i, st);
+            ck_assert_msg(fabs(e - E) <= err, "case %d rtol %g: %.17g vs %.17g, estimate %g", i, rt[k], e, E, err);
+            if (st == PHF_OK) {
+                ck_assert(fabs(e - E) <= rt[k] * (E + fl));
+                ++ok[k];
+            }
+        }
+        /* the public function (closed form or quadrature) too */
+        st = phf_ph5_bending_energy(&seg, 1e-5, &e, &err);
+        ck_assert_msg(st == PHF_OK || st == PHF_E_NO_CONVERGENCE, "case %d: status %d", i, st);
+        ck_assert_msg(fabs(e - E) <= err, "case %d: %.17g vs %.17g, estimate %g", i, e, E, err);
+        if (st == PHF_OK) ck_assert(fabs(e - E) <= 1e-5 * (E + fl));
+        /* review 3's case converges at every rtol (checked right above) */
+        if (i == 0)
+            for (k = 0; k < 3; ++k) ck_assert_ok(phf_ph5_bending_energy_quad_ws(&seg, rt[k], &e, &err, &sc));
+        /* rows 1, 2, 4, 5, ... are outside (energy_truth.py: from row 1,
+         * every third inside) */
+        if (i % 3 != 0 && phf_ph5_bending_energy_quad_ws(&seg, 1e-10, &e, &err, &sc) == PHF_OK) ++outside;
+    }
+    /* 37 of 48 converge; outside, all but two pairs 1e-8 and 3.5e-8 apart
+     * at 2.4e-7 and 3.7e-7 from the end, resolved to ~1e-7 only */
+    for (k = 0; k < 3; ++k) ck_assert_int_ge(ok[k], 37);
+    ck_assert_int_ge(outside, 30);
+}
+END_TEST
+
 START_TEST(split_halves_reproduce_the_curve)
 {
     phf_rng r;
@@ -1195,6 +1302,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, bending_energy_closed_form_matches_the_quadrature);
     tcase_add_test(tc, bending_energy_closed_form_error_bound_is_truthful);
     tcase_add_test(tc, bending_energy_closed_form_near_the_axis);
+    tcase_add_test(tc, bending_energy_quadrature_near_double_zeros);
     tcase_add_test(tc, split_halves_reproduce_the_curve);
     tcase_add_test(tc, eval_at_length_samples_by_arc_length);
     tcase_add_test(tc, bad_inputs_give_statuses);

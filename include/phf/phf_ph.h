@@ -195,43 +195,56 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * modulo P^3 (no division by y), integrated with a one-signed series in
  * y^2 / (t - x)^2 <= 0.01 (its logarithm joined with the other pair's).
  * Its error bound (16 ulp of the sum of the moduli its terms are made of,
- * plus the sensitivity to the zeros' rounding) is used as *err, and the
+ * plus the sensitivity to the zeros' rounding, which for nearly double
+ * zeros is ~ ulp / |z1 - z2|) is used as *err, and the
  * closed form is returned when that bound is <= min(rtol, 1e-7) (E +
  * 1e-8 / length) (measured error below 1e-7 relative wherever tested,
  * at most 2.1e-8 on nearly straight segments, tests/test_ph.c).  Where it
  * still cancels (nearly equal zeros, nearly straight curves, a zero very
  * near the axis too close to the other zero's own cancellation), or does
  * not apply (w linear, a real zero), the adaptive quadrature:
- * the integrand's poles are the complex zeros x + i y of w (where sharp
+ * the integrand's poles are the complex zeros z of w (where sharp
  * curvature peaks sit), known in closed form; [0, 1] is first cut into
- * panels graded geometrically (ratio 3) towards each x, the finest of
- * width ~y (y clamped to >= 1e-6), so that no pole lies inside the
- * Bernstein ellipse of ratio 2 + sqrt(3) of any panel.  Then adaptive
- * Gauss-Kronrod (7, 15) (the density from w and N expanded about the
- * panel centre, the even part shared by each symmetric pair of nodes), halving the panel of largest |K15 - G7|, at most
- * 128 panels, until the sum of |K15 - G7| is <= rtol (E + 1e-8 / length)
- * (rtol in [1e-14, 1e-2]; the floor is the energy of a curvature
+ * panels graded geometrically (ratio 3) towards each zero near [0, 1]:
+ * about x +- 3^k |y| for x inside, from the nearer end p inwards by 3^k
+ * |z - p| for x outside (the peak of a zero just past an end sits at the
+ * end), the finest of width down to 1e-9, so that no pole lies inside
+ * the Bernstein ellipse of ratio 2 + sqrt(3) of any panel.  Then adaptive
+ * Gauss-Kronrod (7, 15), halving the panel of largest estimate, at most
+ * 128 panels, until the sum of the estimates is <= rtol (E + 1e-8 /
+ * length) (rtol in [1e-14, 1e-2]; the floor is the energy of a curvature
  * 1e-4 / length over the whole segment, it ends the work on straight
- * lines).  The returned value is the K15 sum, whose error is normally far
- * below that estimate (tested: against adaptive Simpson to 1e-9, against
- * the closed form of a planted peak of width 1e-4 to 1e-9, and the two
- * methods against each other on 6000 random segments of awkward kinds).
- * *err (may be NULL) receives the estimate, 1/km.  PHF_E_NO_CONVERGENCE
- * (with the best estimate in *energy and *err) if 128 panels did not
- * reach the tolerance (only near a cusp); PHF_E_DEGENERATE if sigma
+ * lines).  The density comes from w and N expanded about the nearest of
+ * 0, 1 and the real parts of the zeros inside (0, 1) (there w, w' in
+ * compensated arithmetic), so that near a zero of w, where |w| is tiny,
+ * it keeps the data's relative accuracy; a panel's estimate is |K15 -
+ * G7| plus a first-order estimate of its rounding (1 ulp of the
+ * majorants of w and N at the panel's far end, amplified through N^2 /
+ * sigma^3, plus 16 ulp of K15).  The returned value is the K15 sum
+ * (tested: against adaptive Simpson to 1e-9, against the closed form of
+ * a planted peak of width 1e-4 to 1e-9, the two methods against each
+ * other on 6000 random segments of awkward kinds, and against mpmath on
+ * nearly double zeros 1e-9 .. 1e-2 from the axis, where *err covers the
+ * true error at rtol 1e-5 .. 1e-13).  *err (may be NULL) receives the
+ * estimate, 1/km.  PHF_E_NO_CONVERGENCE (with the best estimate in
+ * *energy and *err) if 128 panels did not reach the tolerance, if the
+ * rounding alone exceeds it (near a cusp), or, with *err = +inf, if a
+ * zero lies within 1e-9 of [0, 1] or is not resolved by double precision
+ * to a quarter of its distance from it (nearly double zeros, ~ 1e-8 from
+ * the axis, whose pair is not one peak either); PHF_E_DEGENERATE if sigma
  * vanishes at a quadrature node. */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_bending_energy(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err);
 
 /* Working memory of that quadrature (panels, their K15 values and error
- * estimates; 4.5 KB).  phf_ph5_bending_energy keeps it on the stack; the
+ * estimates, the graded breakpoints: up to 20 a side of 2 zeros; 4.7 KB).  phf_ph5_bending_energy keeps it on the stack; the
  * planner passes one from its workspace instead (src/phf_internal_ph.h),
  * so that its fitness evaluation stays within a small stack. */
 #define PHF_PH5_ENERGY_PANELS 128
 typedef struct phf_ph5_energy_scratch {
     phf_real lo[PHF_PH5_ENERGY_PANELS], hi[PHF_PH5_ENERGY_PANELS];   /* panel ends, parameter */
     phf_real val[PHF_PH5_ENERGY_PANELS], er[PHF_PH5_ENERGY_PANELS];  /* K15 and |K15 - G7|, 1/km */
-    phf_real bp[56];                                                 /* graded breakpoints */
+    phf_real bp[80];                                                 /* graded breakpoints */
 } phf_ph5_energy_scratch;
 
 /* Certified maximum of |kappa| over t in [0, 1].  Branch and bound on
