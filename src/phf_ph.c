@@ -696,13 +696,16 @@ static int w_zeros(const phf_vec2 w[3], phf_vec2 z[2])
     return n;
 }
 
-/* Is w within rounding of a zero inside [0, 1] (a cusp)?  An interior zero
- * of w is a double root of N = Im(conj(w) w'), so only where N's
- * discriminant is within 1e-6 of zero (relative) and its vertex in [0, 1]
- * are w's zeros found; a zero within 1e-9 (relative) of the real segment
- * [0, 1] counts as a cusp.  Without this test the branch logic (or the
- * factors' octants) turns rounding noise at an exact cusp into a finite
- * turning. */
+/* Is w within rounding of a zero inside [0, 1] (a cusp)?  With w = alpha
+ * (t - z1)(t - z2), z = x + i y, N = |alpha|^2 (y1 |t - z2|^2 + y2 |t -
+ * z1|^2): an exactly real zero of w (y1 = 0) in [0, 1] is a double root
+ * of N there, so only where N's discriminant is within 1e-6 of zero
+ * (relative) and its vertex in [0, 1] are w's zeros found; a zero within
+ * 1e-9 (relative) of the real segment [0, 1] counts as a cusp.  Without
+ * this test the branch logic (or the factors' octants) turns rounding
+ * noise at an exact cusp into a finite turning.  Not complete (see
+ * phf_ph5_total_turning's known limit): nearly double zeros near the axis
+ * are placed only to eps / |z1 - z2|. */
 static int near_cusp(const phf_vec2 w[3], const phf_real kn[3])
 {
     phf_real a = kn[0] - PHF_R(2.0) * kn[1] + kn[2], b = PHF_R(2.0) * (kn[1] - kn[0]);
@@ -989,12 +992,13 @@ static inline phf_real density_of(phf_real vx, phf_real vy, phf_real n, phf_real
     return PHF_R(4.0) * n * n * r;
 }
 
-/* The rounding of a node's w and N relative to their majorants below: 1
- * ulp, a first-order estimate, not a worst case (a and b are rounded by
- * up to 2 and 1 ulp, the Horner step and the pair's expansion add a few
- * more, of random signs that seldom align; the majorants, taken at the
- * panel's far end, already exceed the terms).  With 4 ulp, random
- * segments at rtol 1e-12 whose error was ~4e-15 were refused. */
+/* The rounding of a node's w and N relative to their majorants below:
+ * PH_GK_ROUND = 4 eps (eps = 2^-52), a first-order estimate, not a worst
+ * case (a and b are rounded by a few eps, the Horner step and the pair's
+ * expansion add a few more, of random signs that seldom align; the
+ * majorants, taken at the panel's far end, already exceed the terms).
+ * With four times as much, random segments at rtol 1e-12 whose error was
+ * ~4e-15 were refused.  PH_GK_ARITH = 16 eps of K15: the rule's own sums. */
 #define PH_GK_ROUND PHF_R(4.0 * 2.220446049250313e-16)
 #define PH_GK_ARITH PHF_R(16.0 * 2.220446049250313e-16)
 
@@ -1005,10 +1009,10 @@ static inline phf_real density_of(phf_real vx, phf_real vy, phf_real n, phf_real
  * d) = (w(c) + a d^2) -+ w'(c) d and likewise N, the even part shared by
  * the pair (5 products a pair for w and N instead of 12).  sigma is still
  * |w|^2 from w itself.  The rounding bound: each node's w is off by at
- * most dw = 16 ulp of ma r^2 + mb r + mw (r = |c| + h, every term of the
- * expansion by its majorant), so sigma by a relative es <= 2 sqrt(2) rho
- * + 2 rho^2 (rho = dw / sqrt(min sigma)) and sigma^-3 by 3 es / (1 -
- * es)^4; N by dn = 16 ulp of its majorant, so 4 N^2 by at most 4 (2 |N|
+ * most dw = PH_GK_ROUND of ma r^2 + mb r + mw (r = |c| + h, every term of
+ * the expansion by its majorant), so sigma = |w|^2 by a relative es <=
+ * 2 rho + rho^2 (rho = dw / sqrt(min sigma)) and sigma^-3 by 3 es / (1 -
+ * es)^4; N by dn = PH_GK_ROUND of its majorant, so 4 N^2 by at most 4 (2 |N|
  * dn + dn^2), whose weighted sum over the nodes Cauchy-Schwarz bounds by
  * the sum S of the weighted 1 / sigma^3 and K15 alone.  Where rho > 1/16
  * (a zero of w nearer a node than the data resolve, inside [0, 1]) the
@@ -1070,9 +1074,11 @@ static int gk15(const energy_poly *e, phf_real lo, phf_real hi, phf_real *k15, p
  * z = x + i y of w near [0, 1]: for x inside, x +- |y| 3^k; for x outside,
  * from the nearer end p inwards, p -+ |z - p| 3^k (the peak of a zero
  * just outside sits at the end, as wide as its distance).  Every panel
- * then has its centre at least its width from the pole, so that a pole
- * never sits inside the Bernstein ellipse of ratio 2 + sqrt(3) of its
- * panel and K15 converges there from the start (a first panel from the
+ * but the central one x +- |y| (whose pole lies on its Bernstein ellipse
+ * of ratio 1 + sqrt(2): refinement takes over there) then has its centre
+ * at least its width from the pole, so that the pole is outside the
+ * ellipse of ratio 2 + sqrt(3) of the panel and K15 converges there from
+ * the start (a first panel from the
  * end: 1.1 widths at worst, ratio 2.2 + 2).  Ascending; returns the count
  * (at most 4 (PH_GK_GRADE_STEPS + 1)); *fine = 0 if a zero is nearer [0,
  * 1] than PH_GK_RHO_MIN or than 4 dz[i], a bound of its rounding. */
@@ -1187,8 +1193,8 @@ static phf_status energy_args(const phf_ph5 *seg, phf_real rtol, const phf_real 
     return PHF_OK;
 }
 
-phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
-                                          phf_ph5_energy_scratch *scratch)
+static phf_status quad_unit(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                            phf_ph5_energy_scratch *scratch)
 {
     phf_real *lo, *hi, *val, *er;
     phf_real total, etotal, floor_e, rnd, r2, dz[2], rtot = PHF_R(0.0);
@@ -1217,6 +1223,11 @@ phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf
             if (er[i] > er[worst]) worst = i;
         }
         if (!fine) etotal = (phf_real)HUGE_VAL;
+        if (!phf_isfinite(total)) {   /* inf <= rtol inf would pass the test below */
+            *energy = total;
+            if (err) *err = (phf_real)HUGE_VAL;
+            return PHF_E_NO_CONVERGENCE;
+        }
         if (etotal <= rtol * (total + floor_e)) break;
         /* Halving does not shrink the rounding (a property of where the
          * panels are): where that of the first panels, or of the two
@@ -1523,7 +1534,7 @@ static int energy_closed_best(const phf_vec2 w[3], phf_real tol, phf_real floor_
     return 0;
 }
 
-phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err)
+static phf_status closed_unit(const phf_ph5 *seg, phf_real *energy, phf_real *err)
 {
     phf_real e, sa;
     if (!seg || !energy || !err) return PHF_E_NULL;
@@ -1538,8 +1549,8 @@ phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, p
 
 /* The closed form where its error bound is small enough, else the
  * adaptive quadrature. */
-phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
-                                     phf_ph5_energy_scratch *scratch)
+static phf_status energy_unit(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                              phf_ph5_energy_scratch *scratch)
 {
     phf_real e, sa, floor_e, tol;
     phf_status st;
@@ -1551,7 +1562,69 @@ phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real
         if (err) *err = PH_CLOSED_ERR * sa;
         return PHF_OK;
     }
-    return phf_ph5_bending_energy_quad_ws(seg, rtol, energy, err, scratch);
+    return quad_unit(seg, rtol, energy, err, scratch);
+}
+
+/* E(c w) = E(w) / c^2 (the curve scales by c^2, its curvature by 1 / c^2):
+ * a preimage far from unit size (a component beyond 2^64 or all below
+ * 2^-64) is scaled by a power of two (exact) into that range before either
+ * method, whose powers of |w|^2 would otherwise overflow or underflow;
+ * *back = c^2 multiplies the result.  Returns seg or tmp. */
+static const phf_ph5 *energy_unit_scale(const phf_ph5 *seg, phf_ph5 *tmp, phf_real *back)
+{
+    const phf_real big = PHF_R(0x1p64), small = PHF_R(0x1p-64);
+    phf_real m = PHF_R(0.0), c = PHF_R(1.0), c2;
+    int i;
+    *back = PHF_R(1.0);
+    if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length)) return seg;
+    for (i = 0; i < 3; ++i) m = phf_max(m, phf_max(phf_fabs(seg->w[i].x), phf_fabs(seg->w[i].y)));
+    if (!(m > PHF_R(0.0)) || (m >= small && m <= big)) return seg;
+    for (i = 0; i < 20 && m * c > big; ++i) c *= small;   /* bounded: 2^1024 / 2^64 < 2^(64 * 20) */
+    for (i = 0; i < 20 && m * c < small; ++i) c *= big;
+    c2 = c * c;
+    *tmp = *seg;
+    for (i = 0; i < 3; ++i) tmp->w[i] = phf_v2_scale(seg->w[i], c);
+    for (i = 0; i < 6; ++i) { tmp->p[i] = phf_v2_scale(seg->p[i], c2); tmp->s[i] = seg->s[i] * c2; }
+    for (i = 0; i < 5; ++i) tmp->sigma[i] = seg->sigma[i] * c2;
+    for (i = 0; i < 3; ++i) tmp->knum[i] = seg->knum[i] * c2;
+    tmp->length = seg->length * c2;
+    *back = c2;
+    return tmp;
+}
+
+/* The result of an energy method on the scaled segment, scaled back. */
+static phf_status energy_back(phf_status st, phf_real back, phf_real *energy, phf_real *err)
+{
+    if (energy) *energy *= back;
+    if (err) *err *= back;
+    return st;
+}
+
+phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                                     phf_ph5_energy_scratch *scratch)
+{
+    phf_real back;
+    if (!seg || !energy || !scratch) return PHF_E_NULL;
+    seg = energy_unit_scale(seg, &scratch->scaled, &back);
+    return energy_back(energy_unit(seg, rtol, energy, err, scratch), back, energy, err);
+}
+
+phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err,
+                                          phf_ph5_energy_scratch *scratch)
+{
+    phf_real back;
+    if (!seg || !energy || !scratch) return PHF_E_NULL;
+    seg = energy_unit_scale(seg, &scratch->scaled, &back);
+    return energy_back(quad_unit(seg, rtol, energy, err, scratch), back, energy, err);
+}
+
+phf_status phf_ph5_bending_energy_closed(const phf_ph5 *seg, phf_real *energy, phf_real *err)
+{
+    phf_ph5 tmp;
+    phf_real back;
+    if (!seg || !energy || !err) return PHF_E_NULL;
+    seg = energy_unit_scale(seg, &tmp, &back);
+    return energy_back(closed_unit(seg, energy, err), back, energy, err);
 }
 
 /* ---- Certified maximum curvature ----------------------------------------- */

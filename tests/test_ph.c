@@ -1002,6 +1002,46 @@ START_TEST(bending_energy_closed_form_matches_the_quadrature)
 }
 END_TEST
 
+/* E(c w) = E(w) / c^2: a preimage scaled by 2^k (exact) has the energy
+ * scaled by 4^-k, also far from unit size where the powers of |w|^2 would
+ * overflow or underflow (found by a review: at 2^-300 the closed form was
+ * off by up to 100 % while claiming 4e-12, at 2^200 the quadrature gave 0),
+ * for random preimages and for zeros near the axis just past t = 1 (the
+ * quadrature's case); and an infinite sum is not convergence. */
+START_TEST(bending_energy_is_scale_covariant)
+{
+    static const int ks[6] = { -300, -200, -70, 70, 200, 250 };
+    phf_rng r;
+    int n, j, checked = 0;
+    phf_rng_seed(&r, 123u, 9u);
+    for (n = 0; n < 200; ++n) {
+        phf_ph5 s, t;
+        double e0, e1, er0, er1;
+        if (n % 2 == 0) {
+            ck_assert_ok(phf_ph5_from_preimage(phf_v2(0, 0), phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)),
+                                               phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)),
+                                               phf_v2(test_uniform(&r, -1, 1), test_uniform(&r, -1, 1)), &s));
+        } else {
+            s = from_zeros(phf_v2(test_uniform(&r, -2, 2), test_uniform(&r, -2, 2)),
+                           phf_v2(1.0 + pow(10.0, test_uniform(&r, -4, -2)), pow(10.0, test_uniform(&r, -7, -5))),
+                           phf_v2(test_uniform(&r, -1, 2), test_uniform(&r, 0.3, 1.0)));
+        }
+        if (phf_ph5_bending_energy(&s, 1e-8, &e0, &er0) != PHF_OK) continue;
+        for (j = 0; j < 6; ++j) {
+            double c = ldexp(1.0, ks[j]);
+            ck_assert_ok(phf_ph5_from_preimage(phf_v2(0, 0), phf_v2_scale(s.w[0], c), phf_v2_scale(s.w[1], c),
+                                               phf_v2_scale(s.w[2], c), &t));
+            ck_assert_ok(phf_ph5_bending_energy(&t, 1e-8, &e1, &er1));
+            e1 = ldexp(e1, 2 * ks[j]);
+            er1 = ldexp(er1, 2 * ks[j]);
+            ck_assert_msg(fabs(e1 - e0) <= er0 + er1 + 1e-12 * e0, "n %d k %d: %.17g vs %.17g", n, ks[j], e1, e0);
+            ++checked;
+        }
+    }
+    ck_assert_int_gt(checked, 1000);
+}
+END_TEST
+
 /* Where the public function takes the closed form, its *err covers the
  * error against the quadrature at rtol 1e-13, also for nearly linear
  * preimages (w1 close to (w0 + w2) / 2: one zero far away), where its
@@ -1346,6 +1386,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, bending_energy_of_a_sharp_peak_is_exact);
     tcase_add_test(tc, bending_energy_closed_form_matches_the_quadrature);
     tcase_add_test(tc, bending_energy_closed_form_error_bound_is_truthful);
+    tcase_add_test(tc, bending_energy_is_scale_covariant);
     tcase_add_test(tc, bending_energy_closed_form_near_the_axis);
     tcase_add_test(tc, bending_energy_quadrature_near_double_zeros);
     tcase_add_test(tc, split_halves_reproduce_the_curve);

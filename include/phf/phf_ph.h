@@ -178,11 +178,16 @@ phf_ph5_eval_at_length(const phf_ph5 *seg, phf_real s, phf_ph5_point *out);
  * w2) minus the others'.  Where that cannot decide (N or a change within
  * rounding of 0: double roots, real data, end zeros of w), w is factored
  * into two lines and each piece's branch fixed by their octants.  A segment whose w vanishes
- * somewhere in [0, 1] (a cusp; e.g. real data with a sign change of w),
- * or comes within rounding of that (a zero of w within 1e-9, relative, of
- * the real segment [0, 1], where the turning jumps by 2 pi with the last
- * bits of the data), gives PHF_E_DEGENERATE; a zero of w farther off is a
- * tiny loop and correctly adds about 2 pi. */
+ * at an exactly real point of [0, 1] (a cusp), found as a near-double
+ * root of N with a computed zero of w within 1e-9 (relative) of [0, 1],
+ * gives PHF_E_DEGENERATE; a zero of w farther off is a tiny loop and adds
+ * about 2 pi.  Known limit: where w's two zeros are nearly equal and near
+ * [0, 1] (a tiny double loop), double precision places them only to about
+ * eps / |z1 - z2| and rounds N to eps |w|^2, so the turning can come out
+ * wrong by 2 pi or 4 pi (a review found it for pairs up to ~1e-6 off the
+ * axis), and some such cusps are not refused; phf_ph5_hermite may then
+ * pick such a loop.  Such curves have |kappa| far beyond any bound a
+ * planner uses (the certified checks refuse them). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
 
@@ -220,9 +225,9 @@ phf_ph5_total_turning(const phf_ph5 *seg, phf_real *turning);
  * 0, 1 and the real parts of the zeros inside (0, 1) (there w, w' in
  * compensated arithmetic), so that near a zero of w, where |w| is tiny,
  * it keeps the data's relative accuracy; a panel's estimate is |K15 -
- * G7| plus a first-order estimate of its rounding (1 ulp of the
+ * G7| plus a first-order estimate of its rounding (4 eps of the
  * majorants of w and N at the panel's far end, amplified through N^2 /
- * sigma^3, plus 16 ulp of K15).  The returned value is the K15 sum
+ * sigma^3, plus 16 eps of K15; eps = 2^-52).  The returned value is the K15 sum
  * (tested: against adaptive Simpson to 1e-9, against the closed form of
  * a planted peak of width 1e-4 to 1e-9, the two methods against each
  * other on 6000 random segments of awkward kinds, and against mpmath on
@@ -239,7 +244,9 @@ PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_bending_energy(const phf_ph5 *seg, phf_real rtol, phf_real *energy, phf_real *err);
 
 /* Working memory of that quadrature (panels, their K15 values and error
- * estimates, the graded breakpoints: up to 20 a side of 2 zeros; 4.7 KB).  phf_ph5_bending_energy keeps it on the stack; the
+ * estimates, the graded breakpoints: up to 20 a side of 2 zeros, and a
+ * copy of the segment scaled by a power of two where its preimage is far
+ * from unit size; 5.0 KB).  phf_ph5_bending_energy keeps it on the stack; the
  * planner passes one from its workspace instead (src/phf_internal_ph.h),
  * so that its fitness evaluation stays within a small stack. */
 #define PHF_PH5_ENERGY_PANELS 128
@@ -247,6 +254,7 @@ typedef struct phf_ph5_energy_scratch {
     phf_real lo[PHF_PH5_ENERGY_PANELS], hi[PHF_PH5_ENERGY_PANELS];   /* panel ends, parameter */
     phf_real val[PHF_PH5_ENERGY_PANELS], er[PHF_PH5_ENERGY_PANELS];  /* K15 and |K15 - G7|, 1/km */
     phf_real bp[80];                                                 /* graded breakpoints */
+    phf_ph5 scaled;   /* the segment scaled near unit size, where it is far from it */
 } phf_ph5_energy_scratch;
 
 /* Certified maximum of |kappa| over t in [0, 1].  Branch and bound on
