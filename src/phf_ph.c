@@ -1576,9 +1576,12 @@ static const phf_ph5 *energy_unit_scale(const phf_ph5 *seg, phf_ph5 *tmp, phf_re
     phf_real m = PHF_R(0.0), c = PHF_R(1.0), c2;
     int i;
     *back = PHF_R(1.0);
-    if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length)) return seg;
     for (i = 0; i < 3; ++i) m = phf_max(m, phf_max(phf_fabs(seg->w[i].x), phf_fabs(seg->w[i].y)));
-    if (!(m > PHF_R(0.0)) || (m >= small && m <= big)) return seg;
+    if (m >= small && m <= big) return seg;   /* nearly always */
+    /* zero, non-finite data: left to the argument checks */
+    if (!(m > PHF_R(0.0)) || !(m < (phf_real)HUGE_VAL) || !v2_finite3(seg->w[0], seg->w[1], seg->w[2])
+        || !phf_isfinite(seg->length))
+        return seg;
     for (i = 0; i < 20 && m * c > big; ++i) c *= small;   /* bounded: 2^1024 / 2^64 < 2^(64 * 20) */
     for (i = 0; i < 20 && m * c < small; ++i) c *= big;
     c2 = c * c;
