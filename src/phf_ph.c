@@ -1421,7 +1421,7 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
  * much nearer the real axis than [0, 1] (below), or a non-finite value. */
 static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
-    phf_vec2 a, q, c, z[2];
+    phf_vec2 a, q, c, z[2], A, v;
     phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2], dz[2];
     int i, near[2];
     w_factor(w, &a, &q, &c);
@@ -1443,13 +1443,16 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
                   && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) * ia, &ne[i], &nsa[i], &kap[i], &kapa[i], &lq[i]) == 0;
         if (!near[i] && !(y >= PHF_R(0.01) * (y + dx))) return -1;
     }
-    for (i = 0; i < 2; ++i) {
-        phf_vec2 p = z[i], o = z[1 - i], A, u, v, uv, k, s, c2, c1, r, rs, pq;
+    /* The second pole's reciprocal distances are the first's, bit for bit:
+     * 1 / (z1 - z0) = -A, 1 / (z1 - conj z0) = -conj v (cx_inv commutes
+     * with the exact negation and conjugation). */
+    A = cx_inv(phf_v2_sub(z[0], z[1]));
+    v = cx_inv(phf_v2(z[0].x - z[1].x, z[0].y + z[1].y));
+    for (i = 0; i < 2; ++i, A = phf_v2(-A.x, -A.y), v.x = -v.x) {
+        phf_vec2 p = z[i], u, uv, k, s, c2, c1, r, rs, pq;
         phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp, nc1;
         if (near[i]) continue;
         if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
-        A = cx_inv(phf_v2_sub(p, o));
-        v = cx_inv(phf_v2(p.x - o.x, p.y + o.y));
         mu = PHF_R(-0.5) / p.y;                     /* u = i mu: its products by hand */
         u = phf_v2(PHF_R(0.0), mu);
         uv = phf_v2(-mu * v.y, mu * v.x);
