@@ -3,7 +3,12 @@
 
 #define PCG32_MULT 6364136223846793005ULL
 
-uint32_t phf_rng_next(phf_rng *rng)
+/* One step.  The public functions below are exported, so in a
+ * position-independent build the compiler may not inline a call to
+ * phf_rng_next even here (another definition could interpose): they all
+ * step through this private copy, which it inlines (the optimisers draw
+ * ~190 k numbers a plan, two steps per phf_rng_uniform).  Same stream. */
+static uint32_t pcg_next(phf_rng *rng)
 {
     uint64_t old = rng->state;
     uint32_t xorshifted, rot;
@@ -13,26 +18,37 @@ uint32_t phf_rng_next(phf_rng *rng)
     return (xorshifted >> rot) | (xorshifted << ((-rot) & 31u));
 }
 
+/* phf_rng_uniform's value, for phf_rng_range without an exported call. */
+static double pcg_uniform(phf_rng *rng)
+{
+    /* 27 + 26 bits: the classic exact construction of a double in [0,1). */
+    uint32_t a = pcg_next(rng) >> 5;
+    uint32_t b = pcg_next(rng) >> 6;
+    return ((double)a * 67108864.0 + (double)b) * (1.0 / 9007199254740992.0);
+}
+
+uint32_t phf_rng_next(phf_rng *rng)
+{
+    return pcg_next(rng);
+}
+
 void phf_rng_seed(phf_rng *rng, uint64_t seed, uint64_t stream)
 {
     rng->state = 0u;
     rng->inc = (stream << 1u) | 1u;
-    (void)phf_rng_next(rng);
+    (void)pcg_next(rng);
     rng->state += seed;
-    (void)phf_rng_next(rng);
+    (void)pcg_next(rng);
 }
 
 double phf_rng_uniform(phf_rng *rng)
 {
-    /* 27 + 26 bits: the classic exact construction of a double in [0,1). */
-    uint32_t a = phf_rng_next(rng) >> 5;
-    uint32_t b = phf_rng_next(rng) >> 6;
-    return ((double)a * 67108864.0 + (double)b) * (1.0 / 9007199254740992.0);
+    return pcg_uniform(rng);
 }
 
 phf_real phf_rng_range(phf_rng *rng, phf_real lo, phf_real hi)
 {
-    phf_real r = lo + (phf_real)phf_rng_uniform(rng) * (hi - lo);
+    phf_real r = lo + (phf_real)pcg_uniform(rng) * (hi - lo);
     /* Rounding can land exactly on hi; keep the interval half-open. */
     return (r < hi || !(hi > lo)) ? r : lo;
 }
@@ -47,7 +63,7 @@ uint32_t phf_rng_below(phf_rng *rng, uint32_t n)
      * that every loop in the core has a fixed worst case (after 64
      * rejections, p < 2^-64, the small modulo bias is accepted). */
     for (tries = 0; tries < 64; ++tries) {
-        r = phf_rng_next(rng);
+        r = pcg_next(rng);
         if (r >= threshold) break;
     }
     return r % n;
