@@ -174,18 +174,35 @@ static void mutate(run_ctx *c, int k)
     }
 }
 
+/* 1 when no coordinate of x is +-0: then crossing x with itself gives x
+ * back bit for bit (x + (1 - lam) (x - x) = x + 0 = x; only -0 + +0 = +0
+ * differs). */
+static int no_zero(const phf_real *x, int dim)
+{
+    int j;
+    for (j = 0; j < dim; ++j)
+        if (!(x[j] > PHF_R(0.0)) && !(x[j] < PHF_R(0.0))) return 0;
+    return 1;
+}
+
 /* One particle's generation. */
 static void step_particle(run_ctx *c, int k, int i)
 {
     phf_opt_workspace *ws = c->ws;
     int dim = c->pb->dim;
-    copy_vec(ws->cand, ws->pos[i], dim);
-    crossover(c, k, ws->best_pos[i]);
-    if (!c->var->accept_always) {
-        greedy_try(c, k, i);
-        if (c->out_of_budget) return;
+    if (!c->var->accept_always && no_zero(ws->pos[i], dim)) {
+        /* Greedy: x_i == p_i, so step 1's child is x_i itself, which
+         * greedy_try would not evaluate: only its draws are made. */
+        if ((phf_real)phf_rng_uniform(&c->rng) < c->ws->p_cross[k]) (void)phf_rng_uniform(&c->rng);
+    } else {
         copy_vec(ws->cand, ws->pos[i], dim);
+        crossover(c, k, ws->best_pos[i]);
+        if (!c->var->accept_always) {
+            greedy_try(c, k, i);
+            if (c->out_of_budget) return;
+        }
     }
+    if (!c->var->accept_always) copy_vec(ws->cand, ws->pos[i], dim);
     crossover(c, k, ws->best_pos[ws->best[k]]);
     if (!c->var->accept_always) {
         greedy_try(c, k, i);

@@ -370,6 +370,150 @@ START_TEST(crossover_with_itself_costs_no_evaluation)
 }
 END_TEST
 
+/* ---- The greedy run against a reference written from doc/OPTIMIZER.md ----
+ * The greedy variants skip step 1 (the crossover with the personal best,
+ * which is the position itself) after drawing its random numbers, except
+ * where a coordinate is +-0 (-0 comes back +0: a child that is evaluated).
+ * This reference makes every step in full, with the public generator, and
+ * must give the run bit for bit: the same evaluations in the same order,
+ * history, result.  Particle 0 starts at a warm start holding -0.0 and 0.0,
+ * so that both paths run. */
+#define REF_N (PHF_MAX_POPULATIONS * PHF_MAX_PARTICLES)
+typedef struct ref_state {
+    double pos[REF_N][PHF_MAX_DIM], bpos[REF_N][PHF_MAX_DIM], cand[PHF_MAX_DIM];
+    double fit[REF_N], bfit[REF_N], pc[PHF_MAX_POPULATIONS], pm[PHF_MAX_POPULATIONS];
+    int best[PHF_MAX_POPULATIONS], first[PHF_MAX_POPULATIONS], count[PHF_MAX_POPULATIONS];
+    long evals;
+} ref_state;
+static ref_state ref;
+
+static double ref_clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+static void ref_try(const phf_opt_problem *pb, int k, int i)
+{
+    double f;
+    int d = pb->dim;
+    if (memcmp(ref.cand, ref.pos[i], (size_t)d * sizeof ref.cand[0]) == 0) return;
+    f = pb->fitness(ref.cand, d, pb->fitness_data);
+    ++ref.evals;
+    if (!(f > ref.fit[i])) return;
+    memcpy(ref.pos[i], ref.cand, (size_t)d * sizeof ref.cand[0]);
+    ref.fit[i] = f;
+    if (ref.fit[i] > ref.bfit[i]) { memcpy(ref.bpos[i], ref.pos[i], sizeof ref.pos[i]); ref.bfit[i] = ref.fit[i]; }
+    if (ref.bfit[i] > ref.bfit[ref.best[k]]) ref.best[k] = i;
+}
+
+static void ref_cross(phf_rng *g, const phf_opt_problem *pb, int k, const double *partner)
+{
+    double lam;
+    int j;
+    if (!(phf_rng_uniform(g) < ref.pc[k])) return;
+    lam = phf_rng_range(g, -0.0, 1.0 + 0.0);   /* the paper variants: alpha = 0 */
+    for (j = 0; j < pb->dim; ++j)
+        ref.cand[j] = ref_clamp(ref.cand[j] + (1.0 - lam) * (partner[j] - ref.cand[j]), pb->lower[j], pb->upper[j]);
+}
+
+static int ref_global_best(int npop)
+{
+    int k, b = ref.best[0];
+    for (k = 1; k < npop; ++k) if (ref.bfit[ref.best[k]] > ref.bfit[b]) b = ref.best[k];
+    return b;
+}
+
+static void ref_run(const phf_opt_problem *pb, const phf_opt_settings *st, int single, phf_opt_result *out)
+{
+    phf_rng g;
+    int total = st->populations * st->particles, npop = single ? 1 : st->populations, per = total / npop;
+    int gen, k, i, j, d = pb->dim, src[PHF_MAX_POPULATIONS];
+    memset(&ref, 0, sizeof ref);
+    memset(out, 0, sizeof *out);
+    phf_rng_seed(&g, pb->seed, 0x4d485053u);   /* the optimiser's stream, "MHPS" */
+    for (i = 0; i < total; ++i)
+        for (j = 0; j < d; ++j) ref.pos[i][j] = phf_rng_range(&g, pb->lower[j], pb->upper[j]);
+    for (j = 0; j < d; ++j) ref.pos[0][j] = ref_clamp(pb->x0[j], pb->lower[j], pb->upper[j]);
+    for (k = 0; k < npop; ++k) {
+        ref.pc[k] = phf_rng_range(&g, st->crossover_min, st->crossover_max);
+        ref.pm[k] = phf_rng_range(&g, st->mutation_min, st->mutation_max);
+        ref.first[k] = ref.best[k] = k * per;
+        ref.count[k] = per;
+    }
+    for (k = 0; k < npop; ++k)
+        for (i = ref.first[k]; i < ref.first[k] + per; ++i) {
+            ref.fit[i] = ref.bfit[i] = pb->fitness(ref.pos[i], d, pb->fitness_data);
+            ++ref.evals;
+            memcpy(ref.bpos[i], ref.pos[i], sizeof ref.pos[i]);
+            if (ref.bfit[i] > ref.bfit[ref.best[k]]) ref.best[k] = i;
+        }
+    for (gen = 0; gen < st->generations; ++gen) {
+        for (k = 0; k < npop; ++k)
+            for (i = ref.first[k]; i < ref.first[k] + per; ++i) {
+                memcpy(ref.cand, ref.pos[i], sizeof ref.cand);
+                ref_cross(&g, pb, k, ref.bpos[i]);
+                ref_try(pb, k, i);
+                memcpy(ref.cand, ref.pos[i], sizeof ref.cand);
+                ref_cross(&g, pb, k, ref.bpos[ref.best[k]]);
+                ref_try(pb, k, i);
+                memcpy(ref.cand, ref.pos[i], sizeof ref.cand);
+                for (j = 0; j < d; ++j)
+                    if (phf_rng_uniform(&g) < ref.pm[k]) ref.cand[j] = phf_rng_range(&g, pb->lower[j], pb->upper[j]);
+                ref_try(pb, k, i);
+            }
+        if (npop > 1 && st->migration_interval > 0 && (gen + 1) % st->migration_interval == 0) {
+            for (k = 0; k < npop; ++k) src[k] = ref.best[k];
+            for (k = 0; k < npop; ++k) {
+                int to = (k + 1) % npop, w = ref.first[to];
+                for (i = w + 1; i < ref.first[to] + per; ++i) if (!(ref.bfit[i] > ref.bfit[w])) w = i;
+                if (w == src[to] || w == ref.best[to]) continue;
+                memcpy(ref.pos[w], ref.bpos[src[k]], sizeof ref.pos[w]);
+                memcpy(ref.bpos[w], ref.bpos[src[k]], sizeof ref.pos[w]);
+                ref.fit[w] = ref.bfit[w] = ref.bfit[src[k]];
+                if (ref.bfit[w] > ref.bfit[ref.best[to]]) ref.best[to] = w;
+            }
+        }
+        out->history[gen] = ref.bfit[ref_global_best(npop)];
+    }
+    i = ref_global_best(npop);
+    memcpy(out->x, ref.bpos[i], (size_t)d * sizeof out->x[0]);
+    out->fitness = ref.bfit[i];
+    out->evaluations = ref.evals;
+}
+
+/* A fitness that tells -0.0 from +0.0 (atan2(+-0, -1) = +-pi), so that a
+ * child differing from its parent only there matters. */
+static phf_real signed_zero_cb(const phf_real *x, int dim, void *data)
+{
+    double f = -optim_rastrigin(x, dim) - 0.1 * atan2(x[0], -1.0);
+    ++((fit_ctx *)data)->calls;
+    return f;
+}
+
+START_TEST(greedy_run_equals_the_reference)
+{
+    const char *const algos[2] = { "mhpsga", "hpsga" };
+    static const double x0[4] = { -0.0, 0.0, 1.5, -2.25 };
+    int a;
+    for (a = 0; a < 2; ++a) {
+        phf_opt_problem pb;
+        phf_opt_settings st;
+        fit_ctx fc;
+        int g;
+        setup(&pb, &st, &fc, optim_rastrigin, 4, -5.12, 5.12, 23u, 0);
+        pb.fitness = signed_zero_cb;
+        pb.x0 = x0;
+        st.generations = 30;
+        st.mutation_min = 0.05;
+        st.mutation_max = 0.3;   /* more moves, more zero-free particles */
+        ck_assert_ok(phf_opt_run(builtin(algos[a]), &pb, &st, &ws, &res));
+        ref_run(&pb, &st, a == 1, &res2);
+        ck_assert_int_eq(res.evaluations, res2.evaluations);
+        ck_assert_int_eq(res.evaluations, fc.calls / 2);
+        ck_assert(res.fitness == res2.fitness);
+        ck_assert(memcmp(res.x, res2.x, 4 * sizeof res.x[0]) == 0);
+        for (g = 0; g < st.generations; ++g) ck_assert(res.history[g] == res2.history[g]);
+    }
+}
+END_TEST
+
 /* fitness_above may answer anything <= bar where the fitness is <= bar:
  * this one answers far below the bar there (as an early stop would) and
  * counts its calls; the run must be the plain run, bit for bit. */
@@ -796,6 +940,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, one_population_mhpsga_is_hpsga);
     tcase_add_test(tc, migration_is_a_ring_from_k_to_k_plus_1);
     tcase_add_test(tc, crossover_with_itself_costs_no_evaluation);
+    tcase_add_test(tc, greedy_run_equals_the_reference);
     tcase_add_loop_test(tc, fitness_above_changes_nothing, 0, nb);
     tcase_add_loop_test(tc, budget_is_honoured_exactly, 0, nb);
     tcase_add_loop_test(tc, stop_callback_is_honoured, 0, nb);
