@@ -91,21 +91,6 @@ void phf_plan_sample_setup(phf_plan_scratch *x)
 
 /* Products in Bernstein form: (a b)_k = sum_{i+j=k} W_ij a_i b_j with
  * W_ij = C(m, i) C(n, j) / C(m + n, i + j) for degrees m, n. */
-static const phf_real w44[5][5] = {   /* sigma^2 */
-    { PHF_R(1.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(70.0) },
-    { PHF_R(1.0) / PHF_R(2.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(1.0) / PHF_R(14.0) },
-    { PHF_R(3.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(18.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(14.0) },
-    { PHF_R(1.0) / PHF_R(14.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(2.0) },
-    { PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(1.0) },
-};
-static const phf_real w26[3][7] = {   /* N raised to degree 8 (times the constant 1 of degree 6) */
-    { PHF_R(1.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(5.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0),
-      PHF_R(3.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(28.0) },
-    { PHF_R(1.0) / PHF_R(4.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(4.0) / PHF_R(7.0),
-      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(4.0) },
-    { PHF_R(1.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(5.0) / PHF_R(14.0),
-      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(1.0) },
-};
 static const phf_real w14[2][5] = {   /* N' sigma */
     { PHF_R(1.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(1.0) / PHF_R(5.0) },
     { PHF_R(1.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(1.0) },
@@ -229,27 +214,91 @@ static void part_split(const part_coefs *p, phf_real r, part_coefs *lo, part_coe
     bern_split(lo->m, hi->m, 5, r);
 }
 
-/* Bounds from the coefficients: the cheap |kappa| <= 2 max |N_i| /
- * min sigma_i^2, and the tighter max_i 2 |N_i^(8)| / S_i, S = sigma^2 and
- * N^(8) = N raised to degree 8 (all S_i > 0), tried with `tight` where the
- * cheap one fails the curvature limit (trying it also for the rates costs
- * more than it saves on the paper poses); |dkappa/ds| <= 2 max |M_i| /
- * min sigma_i^4. */
-static phf_real tight_kappa_bound(const part_coefs *q)
+/* Coefficients scaled by the binomials (a_i C(m, i)): in that basis a
+ * product is a plain convolution (its coefficients come scaled by
+ * C(m + n, k)).  Macros, so that every use has constant degrees and the
+ * compiler unrolls them.  SCALED_MUL: out = a b (degrees m, n);
+ * SCALED_SQUARE: out = a^2 (degree m), each cross term once, doubled. */
+#define SCALED_MUL(a, m, b, n, out) do {                                          \
+        int i_, j_;                                                               \
+        for (i_ = 0; i_ <= (m) + (n); ++i_) (out)[i_] = PHF_R(0.0);               \
+        for (i_ = 0; i_ <= (m); ++i_)                                             \
+            for (j_ = 0; j_ <= (n); ++j_) (out)[i_ + j_] += (a)[i_] * (b)[j_];    \
+    } while (0)
+#define SCALED_SQUARE(a, m, out) do {                                             \
+        int i_, j_;                                                               \
+        for (i_ = 0; i_ <= 2 * (m); ++i_) (out)[i_] = PHF_R(0.0);                 \
+        for (i_ = 0; i_ <= (m); ++i_) {                                           \
+            phf_real d_ = PHF_R(2.0) * (a)[i_];                                   \
+            (out)[2 * i_] += (a)[i_] * (a)[i_];                                   \
+            for (j_ = i_ + 1; j_ <= (m); ++j_) (out)[i_ + j_] += d_ * (a)[j_];    \
+        }                                                                         \
+    } while (0)
+
+/* max_k |num_k| / den_k over k = 0 .. d (every den_k > 0, else HUGE_VAL),
+ * compared without dividing. */
+static phf_real max_ratio(const phf_real *num, const phf_real *den, int d)
 {
-    static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
-    phf_real s2[9] = { 0 }, n8[9] = { 0 };
     int i, worst = 0;
-    BERN_MUL_ADD(q->s, 4, q->s, 4, w44, PHF_R(1.0), s2);
-    BERN_MUL_ADD(q->n, 2, one6, 6, w26, PHF_R(1.0), n8);
-    for (i = 0; i <= 8; ++i) {
-        if (!(s2[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
-        /* the largest |n8_i| / s2_i, compared without dividing */
-        if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
+    for (i = 0; i <= d; ++i) {
+        if (!(den[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
+        if (phf_fabs(num[i]) * den[worst] > phf_fabs(num[worst]) * den[i]) worst = i;
     }
-    return PHF_R(2.0) * phf_fabs(n8[worst]) / s2[worst];
+    return phf_fabs(num[worst]) / den[worst];
 }
 
+/* The part within every limit by the tighter bounds, given the cheap ones
+ * k, kp (which failed)?  These come from ratios of coefficients of one
+ * degree: with every (sigma^2)_i > 0, |N| <= max_i |N^(8)_i| / (sigma^2)_i
+ * sigma^2 (N raised to degree 8), so |kappa| <= 2 max_i |N^(8)_i| /
+ * (sigma^2)_i, and likewise |dkappa/ds| <= 2 max_i |M^(16)_i| / (sigma^4)_i.
+ * Unlike the cheap bounds they do not divide the largest numerator
+ * coefficient by the smallest sigma_i to a power, which is 2x (pose 1) to
+ * 600x (pose 4, where sigma varies along the segment) over the true
+ * largest |dkappa/ds| of the segments the cheap rate bound fails.  The
+ * rate bounds only with `rate`, and first a middle one that needs no
+ * degree 16: |M| <= A sigma^2 with A = max_i |M^(8)_i| / (sigma^2)_i, and
+ * sigma^2 >= min_i (sigma^2)_i.  The ratios are taken in the scaled basis
+ * (SCALED_MUL), where the binomials of the common degree cancel; raising
+ * a degree is multiplying by the constant 1, whose scaled coefficients
+ * are the binomials. */
+static int within_tight(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int rate, phf_real k,
+                        phf_real kp)
+{
+    static const phf_real c3[4] = { 1, 3, 3, 1 }, c4[5] = { 1, 4, 6, 4, 1 }, c5[6] = { 1, 5, 10, 10, 5, 1 };
+    static const phf_real c6[7] = { 1, 6, 15, 20, 15, 6, 1 };
+    static const phf_real c11[12] = { 1, 11, 55, 165, 330, 462, 462, 330, 165, 55, 11, 1 };
+    static const phf_real inv_c8[9] = { PHF_R(1.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) / PHF_R(28.0),
+                                        PHF_R(1.0) / PHF_R(56.0), PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(56.0),
+                                        PHF_R(1.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) };
+    phf_real s[5], n[3], m[6], s2[9], s4[17], hi[17], s2min;
+    int i;
+    for (i = 0; i < 5; ++i) s[i] = c4[i] * q->s[i];
+    n[0] = q->n[0]; n[1] = PHF_R(2.0) * q->n[1]; n[2] = q->n[2];
+    SCALED_SQUARE(s, 4, s2);
+    SCALED_MUL(n, 2, c6, 6, hi);
+    k = phf_min(k, PHF_R(2.0) * max_ratio(hi, s2, 8));
+    if (!(k <= L->kappa_lim)) return 0;   /* over the curvature limit: no need for the rate */
+    if (!rate) return uavs_within(c, L, k, kp);
+    s2min = s2[0];
+    for (i = 1; i <= 8; ++i) s2min = phf_min(s2min, s2[i] * inv_c8[i]);
+    if (!(s2min > PHF_R(0.0))) return 0;
+    for (i = 0; i < 6; ++i) m[i] = c5[i] * q->m[i];
+    SCALED_MUL(m, 5, c3, 3, hi);
+    kp = phf_min(kp, PHF_R(2.0) * max_ratio(hi, s2, 8) / s2min);
+    if (uavs_within(c, L, k, kp)) return 1;
+    SCALED_SQUARE(s2, 8, s4);
+    SCALED_MUL(m, 5, c11, 11, hi);
+    return uavs_within(c, L, k, phf_min(kp, PHF_R(2.0) * max_ratio(hi, s4, 16)));
+}
+
+/* Within every limit on the part?  First the cheap bounds |kappa| <= 2 max
+ * |N_i| / min sigma_i^2 and |dkappa/ds| <= 2 max |M_i| / min sigma_i^4;
+ * where they fail, the tighter ones (within_tight) with `tight` = 1 where
+ * the curvature failed, with `tight` = 2 also the tighter rate bounds
+ * where the rate failed (only on the whole segment: its halves are
+ * screened with the cheap bounds, and searched between the samples with
+ * tighter curvature only, which costs less than it would save there). */
 static int part_within_limits(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int tight)
 {
     phf_real smin = q->s[0], inv, k, kp;
@@ -258,12 +307,12 @@ static int part_within_limits(const sample_ctx *c, const phf_sample_limits *L, c
     if (!(smin > PHF_R(0.0))) return 0;
     inv = PHF_R(1.0) / (smin * smin);   /* one division serves both bounds */
     k = PHF_R(2.0) * max_abs(q->n, 3) * inv;
-    /* Over the curvature limit (with the tighter bound too when `tight`):
-     * no need for kp. */
-    if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(q))) <= L->kappa_lim)))
-        return 0;
     kp = PHF_R(2.0) * max_abs(q->m, 6) * inv * inv;
-    return uavs_within(c, L, k, kp);
+    if (k <= L->kappa_lim) {
+        if (uavs_within(c, L, k, kp)) return 1;
+        if (tight < 2) return 0;
+    }
+    return tight > 0 && within_tight(c, L, q, tight > 1, k, kp);
 }
 
 /* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
@@ -302,8 +351,9 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
     unsigned mask;
     int top = 1, np = c->x->np_seg;
     part_of_segment(c->seg, &st[0].q);
-    /* The whole segment with both curvature bounds first: it settles most segments. */
-    if (part_within_limits(c, c->L, &st[0].q, 1)) return 0u;
+    /* The whole segment with the tighter bounds too (curvature and rate)
+     * first: it settles most segments. */
+    if (part_within_limits(c, c->L, &st[0].q, 2)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
     st[0].first = 0;
     st[0].width = n_pieces;

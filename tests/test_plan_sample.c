@@ -83,7 +83,9 @@ static int certified_within(const phf_scenario *sc, const phf_ph5 *seg, double k
  * those of every sample, except that a limit excess the samples miss may
  * be found between them: then the fast violation is larger, and the
  * certified check confirms that the segment does exceed the tightened
- * limits somewhere. */
+ * limits somewhere.  The screen's bounds are checked through these sums:
+ * loosening any of them (the curvature's or the rate's, cheap or tight)
+ * by 10 % lets a segment with a sampled excess pass unsampled here. */
 START_TEST(test_screened_sums_equal_full_sums)
 {
     static phf_plan_scratch x;
