@@ -12,12 +12,12 @@
  *    excess would be <= 0 and add nothing); a failing part's halves are
  *    screened with coefficients split from the part's (de Casteljau);
  *  - for the radar cost of a radar unless a piece holding it is proven out
- *    of that radar's reach: the piece lies in the disc about the midpoint
- *    of its chord with radius half its arc length (an ellipse with the
- *    chord's ends as foci holds it), and every UAV lies within the safety
- *    radius of the centre.  Each piece keeps the set of radars it may
- *    reach; a sample tests its centre against those only, and its UAVs
- *    against the radars the centre is in reach of.
+ *    of that radar's reach (its radius + max |slot|: every UAV lies within
+ *    max |slot| of the centre): the piece lies in the disc about the
+ *    midpoint of its chord with radius half its arc length (an ellipse
+ *    with the chord's ends as foci holds it).  Each piece keeps the set of
+ *    radars it may reach; a sample tests its centre against those only,
+ *    and its UAVs against the radars the centre is in reach of.
  * A sample's frame comes from the power form of w with one division (the
  * tangent only for the radar cost, dkappa/ds only for the limits).
  * The sums are those of evaluating every sample, in the same order, up to
@@ -47,8 +47,8 @@ typedef struct sample_ctx {
     const phf_plan_scratch *x;
     const phf_ph5 *seg;
     const phf_sample_limits *L;         /* the tightened limits */
-    int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
-    phf_real reach2[PHF_MAX_RADARS];    /* (radius + safety radius)^2 of near[q] */
+    int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach (map indices) */
+    phf_real reach2[PHF_MAX_RADARS];    /* (radius + limits.slot_reach)^2 of near[q], km^2 */
     /* Power form of the position minus p[0] and of the arc length (set
      * when some radar may be reached): x(t) - p0.x = sum_k px[k] t^k, ... */
     phf_real px[6], py[6], ps[6];
@@ -63,6 +63,7 @@ static void tightened_limits(const phf_plan_scratch *x, phf_real margin, phf_sam
     const phf_formation *f = &x->sc->formation;
     int u;
     L->kappa_lim = x->kappa_max * (PHF_R(1.0) - margin);
+    L->slot_reach = PHF_R(0.0);
     for (u = 0; u < f->n_slots; ++u) {
         const phf_uav_limits *in = &f->uav[u];
         phf_vec2 sl = f->slot[u];
@@ -78,7 +79,12 @@ static void tightened_limits(const phf_plan_scratch *x, phf_real margin, phf_sam
         /* A slot at the centre: Q = 1 for every kappa. */
         L->q_vertex[u] = L->r2[u] > PHF_R(0.0) ? PHF_R(1.0) - sl.y * sl.y / L->r2[u] : PHF_R(1.0);
         L->kappa_vertex[u] = L->r2[u] > PHF_R(0.0) ? phf_fabs(sl.y) / L->r2[u] : PHF_R(0.0);
+        L->slot_reach = phf_max(L->slot_reach, L->r2[u]);
     }
+    /* A UAV is placed at c + x T + y N with |T| = |N| = 1 up to rounding
+     * (a few eps): 1e-9 relative and km covers that and the rounding of
+     * the positions. */
+    L->slot_reach = phf_sqrt(L->slot_reach) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9);
 }
 
 void phf_plan_sample_setup(phf_plan_scratch *x)
@@ -386,42 +392,18 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
 
 /* ---- Radar reach ---------------------------------------------------------------- */
 
-/* The box of the control polygon (holds the curve). */
-typedef struct box2 { phf_real xmin, xmax, ymin, ymax; } box2;
-
-static box2 control_box(const phf_ph5 *seg)
+/* The near radars whose reach comes within e of m (the disc about m with
+ * radius e meets it). */
+static radar_set disc_reach(const sample_ctx *c, phf_vec2 m, phf_real e)
 {
-    box2 b;
-    int i;
-    b.xmin = b.xmax = seg->p[0].x;
-    b.ymin = b.ymax = seg->p[0].y;
-    for (i = 1; i < 6; ++i) {
-        b.xmin = phf_min(b.xmin, seg->p[i].x); b.xmax = phf_max(b.xmax, seg->p[i].x);
-        b.ymin = phf_min(b.ymin, seg->p[i].y); b.ymax = phf_max(b.ymax, seg->p[i].y);
-    }
-    return b;
-}
-
-/* Might the box come within the radius + reach of rd? */
-static int radar_near(const box2 *b, const phf_radar *rd, phf_real reach)
-{
-    phf_real dx = phf_max(phf_max(b->xmin - rd->center.x, rd->center.x - b->xmax), PHF_R(0.0));
-    phf_real dy = phf_max(phf_max(b->ymin - rd->center.y, rd->center.y - b->ymax), PHF_R(0.0));
-    return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
-}
-
-/* The near radars of `mask` that come within their
- * radius + r (km) of the disc about centre m with radius e. */
-static radar_set disc_reach(const sample_ctx *c, radar_set mask, phf_vec2 m, phf_real e, phf_real r)
-{
-    const phf_threat_map *map = &c->x->sc->map;
+    const phf_radar *radar = c->x->sc->map.radar;
     radar_set hit = 0u;
     int q;
+    e += c->x->limits.slot_reach;
     for (q = 0; q < c->n_near; ++q) {
-        const phf_radar *rd = &map->radar[c->near[q]];
-        phf_vec2 d = phf_v2_sub(m, rd->center);
-        phf_real reach = rd->radius + r + e;
-        if ((mask >> q & 1u) && phf_v2_dot(d, d) < reach * reach) hit |= (radar_set)1u << q;
+        phf_vec2 d = phf_v2_sub(m, radar[c->near[q]].center);
+        phf_real reach = radar[c->near[q]].radius + e;
+        if (phf_v2_dot(d, d) < reach * reach) hit |= (radar_set)1u << q;
     }
     return hit;
 }
@@ -469,22 +451,55 @@ static phf_vec2 centre_at(const sample_ctx *c, phf_real t)
     return phf_v2(c->seg->p[0].x + horner5(c->px, t), c->seg->p[0].y + horner5(c->py, t));
 }
 
-/* rmask[p]: the near radars piece p may bring a UAV within the circle of;
- * returns their union (and sets the power forms where it is not empty).  Slack 1e-9 (relative, and
- * km) on the disc for the rounding of the ends and lengths. */
+/* A disc's radius from the arc length between its ends (sa, sb): half
+ * of it, with slack 1e-9 (relative, and km) for the rounding of the ends
+ * and the lengths. */
+static phf_real half_arc(phf_real sa, phf_real sb)
+{
+    return PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9);
+}
+
+/* c->near: the radars whose reach (radius + limits.slot_reach: a UAV
+ * in the circle has its centre inside) meets both the disc about the middle
+ * of p0 p5 with radius half the length and the box of the control polygon
+ * (each holds the curve, neither the other; the box is formed only once
+ * the disc reaches a radar); rmask[p]: those
+ * piece p's disc (about the middle of its chord, radius half its arc)
+ * meets.  Returns their union (and sets the power forms where it is not
+ * empty). */
 static radar_set radar_pieces(sample_ctx *c, int n_pieces, radar_set rmask[SAMPLE_PIECES])
 {
-    phf_real r = c->x->sc->formation.safety_radius;
-    phf_vec2 a, b;
+    const phf_threat_map *map = &c->x->sc->map;
+    const phf_vec2 *cp = c->seg->p;
+    phf_real r = c->x->limits.slot_reach, e = half_arc(PHF_R(0.0), c->seg->length);
+    phf_real xmin = PHF_R(0.0), xmax = PHF_R(0.0), ymin = PHF_R(0.0), ymax = PHF_R(0.0);
+    phf_vec2 a, b, m = phf_v2_scale(phf_v2_add(cp[0], cp[5]), PHF_R(0.5));
     phf_real sa, sb;
     radar_set all = 0u;
-    int p, j0, j1, np = c->x->np_seg;
-    for (p = 0; p < n_pieces; ++p) rmask[p] = 0u;
+    int p, q, j0, j1, np = c->x->np_seg, boxed = 0;
+    c->n_near = 0;
+    for (q = 0; q < map->n_radars; ++q) {
+        const phf_radar *rd = &map->radar[q];
+        phf_vec2 d = phf_v2_sub(m, rd->center);
+        phf_real reach = rd->radius + r, far = reach + e, dx, dy;
+        if (!(phf_v2_dot(d, d) < far * far)) continue;
+        if (!boxed) {
+            xmin = xmax = cp[0].x;
+            ymin = ymax = cp[0].y;
+            for (p = 1; p < 6; ++p) {
+                xmin = phf_min(xmin, cp[p].x); xmax = phf_max(xmax, cp[p].x);
+                ymin = phf_min(ymin, cp[p].y); ymax = phf_max(ymax, cp[p].y);
+            }
+            boxed = 1;
+        }
+        dx = phf_max(phf_max(xmin - rd->center.x, rd->center.x - xmax), PHF_R(0.0));
+        dy = phf_max(phf_max(ymin - rd->center.y, rd->center.y - ymax), PHF_R(0.0));
+        if (!(dx * dx + dy * dy < reach * reach)) continue;
+        c->near[c->n_near] = q;
+        c->reach2[c->n_near++] = reach * reach;
+    }
+    for (p = 0; p < SAMPLE_PIECES; ++p) rmask[p] = 0u;   /* a constant count: no memset call */
     if (c->n_near == 0) return 0u;
-    /* The whole segment first: the disc about the middle of p0 p5. */
-    all = disc_reach(c, ~(radar_set)0u, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
-                     PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
-    if (all == 0u) return 0u;
     set_power_forms(c);   /* for the piece ends and the samples */
     a = c->seg->p[0];
     sa = PHF_R(0.0);
@@ -494,12 +509,11 @@ static radar_set radar_pieces(sample_ctx *c, int n_pieces, radar_set rmask[SAMPL
         t1 = (phf_real)j1 / (phf_real)np;
         b = centre_at(c, t1);
         sb = horner5(c->ps, t1);
-        rmask[p] = disc_reach(c, all, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
-                              PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
+        rmask[p] = disc_reach(c, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)), half_arc(sa, sb));
+        all |= rmask[p];
         a = b;
         sa = sb;
     }
-    for (p = 0, all = 0u; p < n_pieces; ++p) all |= rmask[p];
     return all;
 }
 
@@ -595,8 +609,8 @@ static void frame_at(const sample_ctx *c, phf_real t, int tangent, int rate, phf
 }
 
 /* The radars of `radars` whose reach holds the centre at t (km), into
- * hit[] (map indices; every slot lies within the safety radius of the
- * centre, so only these can hold a UAV); returns their number.  Done by
+ * hit[] (map indices; every UAV lies within limits.slot_reach of the
+ * centre, so only these can hold one); returns their number.  Done by
  * the caller before sample_point, so that a sample with no radar in reach
  * and no limits to check costs no call. */
 static int centre_hits(const sample_ctx *c, phf_real t, radar_set radars, phf_vec2 *pos, short hit[PHF_MAX_RADARS])
@@ -681,27 +695,16 @@ static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sam
 
 void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out)
 {
-    const phf_formation *f = &x->sc->formation;
-    const phf_threat_map *map = &x->sc->map;
     sample_ctx c;
-    box2 box;
     unsigned lim_mask;
     radar_set rad_any, rmask[SAMPLE_PIECES];
     short hit[PHF_MAX_RADARS];
-    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
+    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p;
     phf_real w_in = PHF_R(1.0) / (phf_real)np, w_end = PHF_R(0.5) * w_in;   /* trapezoid weights */
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
     c.x = x;
     c.seg = seg;
     c.L = &x->limits;
-    box = control_box(seg);
-    c.n_near = 0;
-    for (q = 0; q < map->n_radars; ++q)
-        if (radar_near(&box, &map->radar[q], f->safety_radius)) {
-            phf_real reach = map->radar[q].radius + f->safety_radius;
-            c.reach2[c.n_near] = reach * reach;
-            c.near[c.n_near++] = q;
-        }
     lim_mask = limit_pieces(&c, n_pieces);
     rad_any = radar_pieces(&c, n_pieces, rmask);
     if (!(lim_mask | rad_any)) return;

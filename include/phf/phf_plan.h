@@ -208,6 +208,7 @@ typedef struct phf_sample_limits {
     phf_real r2[PHF_MAX_SLOTS];              /* |slot|^2, km^2 */
     phf_real q_vertex[PHF_MAX_SLOTS];        /* min over kappa of Q: 1 - y^2 / |slot|^2 */
     phf_real kappa_vertex[PHF_MAX_SLOTS];    /* |y| / |slot|^2 (1/km), where Q has that minimum */
+    phf_real slot_reach;                     /* max |slot| (km) with slack for rounding: every UAV within it */
 } phf_sample_limits;
 
 /* What one G1 segment added to the stage-2 fitness at the previous
