@@ -12,12 +12,12 @@
  *    excess would be <= 0 and add nothing); a failing part's halves are
  *    screened with coefficients split from the part's (de Casteljau);
  *  - for the radar cost of a radar unless a piece holding it is proven out
- *    of that radar's reach: the piece lies in the disc about the midpoint
- *    of its chord with radius half its arc length (an ellipse with the
- *    chord's ends as foci holds it), and every UAV lies within the safety
- *    radius of the centre.  Each piece keeps the set of radars it may
- *    reach; a sample tests its centre against those only, and its UAVs
- *    against the radars the centre is in reach of.
+ *    of that radar's reach (its radius + max |slot|: every UAV lies within
+ *    max |slot| of the centre): the piece lies in the disc about the
+ *    midpoint of its chord with radius half its arc length (an ellipse
+ *    with the chord's ends as foci holds it).  Each piece keeps the set of
+ *    radars it may reach; a sample tests its centre against those only,
+ *    and its UAVs against the radars the centre is in reach of.
  * A sample's frame comes from the power form of w with one division (the
  * tangent only for the radar cost, dkappa/ds only for the limits).
  * The sums are those of evaluating every sample, in the same order, up to
@@ -47,8 +47,8 @@ typedef struct sample_ctx {
     const phf_plan_scratch *x;
     const phf_ph5 *seg;
     const phf_sample_limits *L;         /* the tightened limits */
-    int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach */
-    phf_real reach2[PHF_MAX_RADARS];    /* (radius + safety radius)^2 of near[q] */
+    int near[PHF_MAX_RADARS], n_near;   /* radars the segment may reach (map indices) */
+    phf_real reach2[PHF_MAX_RADARS];    /* (radius + limits.slot_reach)^2 of near[q], km^2 */
     /* Power form of the position minus p[0] and of the arc length (set
      * when some radar may be reached): x(t) - p0.x = sum_k px[k] t^k, ... */
     phf_real px[6], py[6], ps[6];
@@ -63,6 +63,7 @@ static void tightened_limits(const phf_plan_scratch *x, phf_real margin, phf_sam
     const phf_formation *f = &x->sc->formation;
     int u;
     L->kappa_lim = x->kappa_max * (PHF_R(1.0) - margin);
+    L->slot_reach = PHF_R(0.0);
     for (u = 0; u < f->n_slots; ++u) {
         const phf_uav_limits *in = &f->uav[u];
         phf_vec2 sl = f->slot[u];
@@ -78,7 +79,12 @@ static void tightened_limits(const phf_plan_scratch *x, phf_real margin, phf_sam
         /* A slot at the centre: Q = 1 for every kappa. */
         L->q_vertex[u] = L->r2[u] > PHF_R(0.0) ? PHF_R(1.0) - sl.y * sl.y / L->r2[u] : PHF_R(1.0);
         L->kappa_vertex[u] = L->r2[u] > PHF_R(0.0) ? phf_fabs(sl.y) / L->r2[u] : PHF_R(0.0);
+        L->slot_reach = phf_max(L->slot_reach, L->r2[u]);
     }
+    /* A UAV is placed at c + x T + y N with |T| = |N| = 1 up to rounding
+     * (a few eps): 1e-9 relative and km covers that and the rounding of
+     * the positions. */
+    L->slot_reach = phf_sqrt(L->slot_reach) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9);
 }
 
 void phf_plan_sample_setup(phf_plan_scratch *x)
@@ -91,21 +97,6 @@ void phf_plan_sample_setup(phf_plan_scratch *x)
 
 /* Products in Bernstein form: (a b)_k = sum_{i+j=k} W_ij a_i b_j with
  * W_ij = C(m, i) C(n, j) / C(m + n, i + j) for degrees m, n. */
-static const phf_real w44[5][5] = {   /* sigma^2 */
-    { PHF_R(1.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(70.0) },
-    { PHF_R(1.0) / PHF_R(2.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(1.0) / PHF_R(14.0) },
-    { PHF_R(3.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(18.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(3.0) / PHF_R(14.0) },
-    { PHF_R(1.0) / PHF_R(14.0), PHF_R(8.0) / PHF_R(35.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(4.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(2.0) },
-    { PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(1.0) / PHF_R(2.0), PHF_R(1.0) },
-};
-static const phf_real w26[3][7] = {   /* N raised to degree 8 (times the constant 1 of degree 6) */
-    { PHF_R(1.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(5.0) / PHF_R(14.0), PHF_R(3.0) / PHF_R(14.0),
-      PHF_R(3.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(28.0) },
-    { PHF_R(1.0) / PHF_R(4.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(15.0) / PHF_R(28.0), PHF_R(4.0) / PHF_R(7.0),
-      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(7.0), PHF_R(1.0) / PHF_R(4.0) },
-    { PHF_R(1.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(14.0), PHF_R(5.0) / PHF_R(14.0),
-      PHF_R(15.0) / PHF_R(28.0), PHF_R(3.0) / PHF_R(4.0), PHF_R(1.0) },
-};
 static const phf_real w14[2][5] = {   /* N' sigma */
     { PHF_R(1.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(1.0) / PHF_R(5.0) },
     { PHF_R(1.0) / PHF_R(5.0), PHF_R(2.0) / PHF_R(5.0), PHF_R(3.0) / PHF_R(5.0), PHF_R(4.0) / PHF_R(5.0), PHF_R(1.0) },
@@ -229,27 +220,91 @@ static void part_split(const part_coefs *p, phf_real r, part_coefs *lo, part_coe
     bern_split(lo->m, hi->m, 5, r);
 }
 
-/* Bounds from the coefficients: the cheap |kappa| <= 2 max |N_i| /
- * min sigma_i^2, and the tighter max_i 2 |N_i^(8)| / S_i, S = sigma^2 and
- * N^(8) = N raised to degree 8 (all S_i > 0), tried with `tight` where the
- * cheap one fails the curvature limit (trying it also for the rates costs
- * more than it saves on the paper poses); |dkappa/ds| <= 2 max |M_i| /
- * min sigma_i^4. */
-static phf_real tight_kappa_bound(const part_coefs *q)
+/* Coefficients scaled by the binomials (a_i C(m, i)): in that basis a
+ * product is a plain convolution (its coefficients come scaled by
+ * C(m + n, k)).  Macros, so that every use has constant degrees and the
+ * compiler unrolls them.  SCALED_MUL: out = a b (degrees m, n);
+ * SCALED_SQUARE: out = a^2 (degree m), each cross term once, doubled. */
+#define SCALED_MUL(a, m, b, n, out) do {                                          \
+        int i_, j_;                                                               \
+        for (i_ = 0; i_ <= (m) + (n); ++i_) (out)[i_] = PHF_R(0.0);               \
+        for (i_ = 0; i_ <= (m); ++i_)                                             \
+            for (j_ = 0; j_ <= (n); ++j_) (out)[i_ + j_] += (a)[i_] * (b)[j_];    \
+    } while (0)
+#define SCALED_SQUARE(a, m, out) do {                                             \
+        int i_, j_;                                                               \
+        for (i_ = 0; i_ <= 2 * (m); ++i_) (out)[i_] = PHF_R(0.0);                 \
+        for (i_ = 0; i_ <= (m); ++i_) {                                           \
+            phf_real d_ = PHF_R(2.0) * (a)[i_];                                   \
+            (out)[2 * i_] += (a)[i_] * (a)[i_];                                   \
+            for (j_ = i_ + 1; j_ <= (m); ++j_) (out)[i_ + j_] += d_ * (a)[j_];    \
+        }                                                                         \
+    } while (0)
+
+/* max_k |num_k| / den_k over k = 0 .. d (every den_k > 0, else HUGE_VAL),
+ * compared without dividing. */
+static phf_real max_ratio(const phf_real *num, const phf_real *den, int d)
 {
-    static const phf_real one6[7] = { 1, 1, 1, 1, 1, 1, 1 };
-    phf_real s2[9] = { 0 }, n8[9] = { 0 };
     int i, worst = 0;
-    BERN_MUL_ADD(q->s, 4, q->s, 4, w44, PHF_R(1.0), s2);
-    BERN_MUL_ADD(q->n, 2, one6, 6, w26, PHF_R(1.0), n8);
-    for (i = 0; i <= 8; ++i) {
-        if (!(s2[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
-        /* the largest |n8_i| / s2_i, compared without dividing */
-        if (phf_fabs(n8[i]) * s2[worst] > phf_fabs(n8[worst]) * s2[i]) worst = i;
+    for (i = 0; i <= d; ++i) {
+        if (!(den[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
+        if (phf_fabs(num[i]) * den[worst] > phf_fabs(num[worst]) * den[i]) worst = i;
     }
-    return PHF_R(2.0) * phf_fabs(n8[worst]) / s2[worst];
+    return phf_fabs(num[worst]) / den[worst];
 }
 
+/* The part within every limit by the tighter bounds, given the cheap ones
+ * k, kp (which failed)?  These come from ratios of coefficients of one
+ * degree: with every (sigma^2)_i > 0, |N| <= max_i |N^(8)_i| / (sigma^2)_i
+ * sigma^2 (N raised to degree 8), so |kappa| <= 2 max_i |N^(8)_i| /
+ * (sigma^2)_i, and likewise |dkappa/ds| <= 2 max_i |M^(16)_i| / (sigma^4)_i.
+ * Unlike the cheap bounds they do not divide the largest numerator
+ * coefficient by the smallest sigma_i to a power, which is 2x (pose 1) to
+ * 600x (pose 4, where sigma varies along the segment) over the true
+ * largest |dkappa/ds| of the segments the cheap rate bound fails.  The
+ * rate bounds only with `rate`, and first a middle one that needs no
+ * degree 16: |M| <= A sigma^2 with A = max_i |M^(8)_i| / (sigma^2)_i, and
+ * sigma^2 >= min_i (sigma^2)_i.  The ratios are taken in the scaled basis
+ * (SCALED_MUL), where the binomials of the common degree cancel; raising
+ * a degree is multiplying by the constant 1, whose scaled coefficients
+ * are the binomials. */
+static int within_tight(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int rate, phf_real k,
+                        phf_real kp)
+{
+    static const phf_real c3[4] = { 1, 3, 3, 1 }, c4[5] = { 1, 4, 6, 4, 1 }, c5[6] = { 1, 5, 10, 10, 5, 1 };
+    static const phf_real c6[7] = { 1, 6, 15, 20, 15, 6, 1 };
+    static const phf_real c11[12] = { 1, 11, 55, 165, 330, 462, 462, 330, 165, 55, 11, 1 };
+    static const phf_real inv_c8[9] = { PHF_R(1.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) / PHF_R(28.0),
+                                        PHF_R(1.0) / PHF_R(56.0), PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(56.0),
+                                        PHF_R(1.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) };
+    phf_real s[5], n[3], m[6], s2[9], s4[17], hi[17], s2min;
+    int i;
+    for (i = 0; i < 5; ++i) s[i] = c4[i] * q->s[i];
+    n[0] = q->n[0]; n[1] = PHF_R(2.0) * q->n[1]; n[2] = q->n[2];
+    SCALED_SQUARE(s, 4, s2);
+    SCALED_MUL(n, 2, c6, 6, hi);
+    k = phf_min(k, PHF_R(2.0) * max_ratio(hi, s2, 8));
+    if (!(k <= L->kappa_lim)) return 0;   /* over the curvature limit: no need for the rate */
+    if (!rate) return uavs_within(c, L, k, kp);
+    s2min = s2[0];
+    for (i = 1; i <= 8; ++i) s2min = phf_min(s2min, s2[i] * inv_c8[i]);
+    if (!(s2min > PHF_R(0.0))) return 0;
+    for (i = 0; i < 6; ++i) m[i] = c5[i] * q->m[i];
+    SCALED_MUL(m, 5, c3, 3, hi);
+    kp = phf_min(kp, PHF_R(2.0) * max_ratio(hi, s2, 8) / s2min);
+    if (uavs_within(c, L, k, kp)) return 1;
+    SCALED_SQUARE(s2, 8, s4);
+    SCALED_MUL(m, 5, c11, 11, hi);
+    return uavs_within(c, L, k, phf_min(kp, PHF_R(2.0) * max_ratio(hi, s4, 16)));
+}
+
+/* Within every limit on the part?  First the cheap bounds |kappa| <= 2 max
+ * |N_i| / min sigma_i^2 and |dkappa/ds| <= 2 max |M_i| / min sigma_i^4;
+ * where they fail, the tighter ones (within_tight) with `tight` = 1 where
+ * the curvature failed, with `tight` = 2 also the tighter rate bounds
+ * where the rate failed (only on the whole segment: its halves are
+ * screened with the cheap bounds, and searched between the samples with
+ * tighter curvature only, which costs less than it would save there). */
 static int part_within_limits(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int tight)
 {
     phf_real smin = q->s[0], inv, k, kp;
@@ -258,12 +313,12 @@ static int part_within_limits(const sample_ctx *c, const phf_sample_limits *L, c
     if (!(smin > PHF_R(0.0))) return 0;
     inv = PHF_R(1.0) / (smin * smin);   /* one division serves both bounds */
     k = PHF_R(2.0) * max_abs(q->n, 3) * inv;
-    /* Over the curvature limit (with the tighter bound too when `tight`):
-     * no need for kp. */
-    if (!(k <= L->kappa_lim) && (!tight || !((k = phf_min(k, tight_kappa_bound(q))) <= L->kappa_lim)))
-        return 0;
     kp = PHF_R(2.0) * max_abs(q->m, 6) * inv * inv;
-    return uavs_within(c, L, k, kp);
+    if (k <= L->kappa_lim) {
+        if (uavs_within(c, L, k, kp)) return 1;
+        if (tight < 2) return 0;
+    }
+    return tight > 0 && within_tight(c, L, q, tight > 1, k, kp);
 }
 
 /* v = the quadratic w restricted to [a, b]: its blossom values w(a, a),
@@ -302,8 +357,9 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
     unsigned mask;
     int top = 1, np = c->x->np_seg;
     part_of_segment(c->seg, &st[0].q);
-    /* The whole segment with both curvature bounds first: it settles most segments. */
-    if (part_within_limits(c, c->L, &st[0].q, 1)) return 0u;
+    /* The whole segment with the tighter bounds too (curvature and rate)
+     * first: it settles most segments. */
+    if (part_within_limits(c, c->L, &st[0].q, 2)) return 0u;
     mask = n_pieces >= 32 ? ~0u : (1u << n_pieces) - 1u;
     st[0].first = 0;
     st[0].width = n_pieces;
@@ -336,42 +392,18 @@ static unsigned limit_pieces(const sample_ctx *c, int n_pieces)
 
 /* ---- Radar reach ---------------------------------------------------------------- */
 
-/* The box of the control polygon (holds the curve). */
-typedef struct box2 { phf_real xmin, xmax, ymin, ymax; } box2;
-
-static box2 control_box(const phf_ph5 *seg)
+/* The near radars whose reach comes within e of m (the disc about m with
+ * radius e meets it). */
+static radar_set disc_reach(const sample_ctx *c, phf_vec2 m, phf_real e)
 {
-    box2 b;
-    int i;
-    b.xmin = b.xmax = seg->p[0].x;
-    b.ymin = b.ymax = seg->p[0].y;
-    for (i = 1; i < 6; ++i) {
-        b.xmin = phf_min(b.xmin, seg->p[i].x); b.xmax = phf_max(b.xmax, seg->p[i].x);
-        b.ymin = phf_min(b.ymin, seg->p[i].y); b.ymax = phf_max(b.ymax, seg->p[i].y);
-    }
-    return b;
-}
-
-/* Might the box come within the radius + reach of rd? */
-static int radar_near(const box2 *b, const phf_radar *rd, phf_real reach)
-{
-    phf_real dx = phf_max(phf_max(b->xmin - rd->center.x, rd->center.x - b->xmax), PHF_R(0.0));
-    phf_real dy = phf_max(phf_max(b->ymin - rd->center.y, rd->center.y - b->ymax), PHF_R(0.0));
-    return dx * dx + dy * dy < (rd->radius + reach) * (rd->radius + reach);
-}
-
-/* The near radars of `mask` that come within their
- * radius + r (km) of the disc about centre m with radius e. */
-static radar_set disc_reach(const sample_ctx *c, radar_set mask, phf_vec2 m, phf_real e, phf_real r)
-{
-    const phf_threat_map *map = &c->x->sc->map;
+    const phf_radar *radar = c->x->sc->map.radar;
     radar_set hit = 0u;
     int q;
+    e += c->x->limits.slot_reach;
     for (q = 0; q < c->n_near; ++q) {
-        const phf_radar *rd = &map->radar[c->near[q]];
-        phf_vec2 d = phf_v2_sub(m, rd->center);
-        phf_real reach = rd->radius + r + e;
-        if ((mask >> q & 1u) && phf_v2_dot(d, d) < reach * reach) hit |= (radar_set)1u << q;
+        phf_vec2 d = phf_v2_sub(m, radar[c->near[q]].center);
+        phf_real reach = radar[c->near[q]].radius + e;
+        if (phf_v2_dot(d, d) < reach * reach) hit |= (radar_set)1u << q;
     }
     return hit;
 }
@@ -419,22 +451,55 @@ static phf_vec2 centre_at(const sample_ctx *c, phf_real t)
     return phf_v2(c->seg->p[0].x + horner5(c->px, t), c->seg->p[0].y + horner5(c->py, t));
 }
 
-/* rmask[p]: the near radars piece p may bring a UAV within the circle of;
- * returns their union (and sets the power forms where it is not empty).  Slack 1e-9 (relative, and
- * km) on the disc for the rounding of the ends and lengths. */
+/* A disc's radius from the arc length between its ends (sa, sb): half
+ * of it, with slack 1e-9 (relative, and km) for the rounding of the ends
+ * and the lengths. */
+static phf_real half_arc(phf_real sa, phf_real sb)
+{
+    return PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9);
+}
+
+/* c->near: the radars whose reach (radius + limits.slot_reach: a UAV
+ * in the circle has its centre inside) meets both the disc about the middle
+ * of p0 p5 with radius half the length and the box of the control polygon
+ * (each holds the curve, neither the other; the box is formed only once
+ * the disc reaches a radar); rmask[p]: those
+ * piece p's disc (about the middle of its chord, radius half its arc)
+ * meets.  Returns their union (and sets the power forms where it is not
+ * empty). */
 static radar_set radar_pieces(sample_ctx *c, int n_pieces, radar_set rmask[SAMPLE_PIECES])
 {
-    phf_real r = c->x->sc->formation.safety_radius;
-    phf_vec2 a, b;
+    const phf_threat_map *map = &c->x->sc->map;
+    const phf_vec2 *cp = c->seg->p;
+    phf_real r = c->x->limits.slot_reach, e = half_arc(PHF_R(0.0), c->seg->length);
+    phf_real xmin = PHF_R(0.0), xmax = PHF_R(0.0), ymin = PHF_R(0.0), ymax = PHF_R(0.0);
+    phf_vec2 a, b, m = phf_v2_scale(phf_v2_add(cp[0], cp[5]), PHF_R(0.5));
     phf_real sa, sb;
     radar_set all = 0u;
-    int p, j0, j1, np = c->x->np_seg;
-    for (p = 0; p < n_pieces; ++p) rmask[p] = 0u;
+    int p, q, j0, j1, np = c->x->np_seg, boxed = 0;
+    c->n_near = 0;
+    for (q = 0; q < map->n_radars; ++q) {
+        const phf_radar *rd = &map->radar[q];
+        phf_vec2 d = phf_v2_sub(m, rd->center);
+        phf_real reach = rd->radius + r, far = reach + e, dx, dy;
+        if (!(phf_v2_dot(d, d) < far * far)) continue;
+        if (!boxed) {
+            xmin = xmax = cp[0].x;
+            ymin = ymax = cp[0].y;
+            for (p = 1; p < 6; ++p) {
+                xmin = phf_min(xmin, cp[p].x); xmax = phf_max(xmax, cp[p].x);
+                ymin = phf_min(ymin, cp[p].y); ymax = phf_max(ymax, cp[p].y);
+            }
+            boxed = 1;
+        }
+        dx = phf_max(phf_max(xmin - rd->center.x, rd->center.x - xmax), PHF_R(0.0));
+        dy = phf_max(phf_max(ymin - rd->center.y, rd->center.y - ymax), PHF_R(0.0));
+        if (!(dx * dx + dy * dy < reach * reach)) continue;
+        c->near[c->n_near] = q;
+        c->reach2[c->n_near++] = reach * reach;
+    }
+    for (p = 0; p < SAMPLE_PIECES; ++p) rmask[p] = 0u;   /* a constant count: no memset call */
     if (c->n_near == 0) return 0u;
-    /* The whole segment first: the disc about the middle of p0 p5. */
-    all = disc_reach(c, ~(radar_set)0u, phf_v2_scale(phf_v2_add(c->seg->p[0], c->seg->p[5]), PHF_R(0.5)),
-                     PHF_R(0.5) * c->seg->length * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
-    if (all == 0u) return 0u;
     set_power_forms(c);   /* for the piece ends and the samples */
     a = c->seg->p[0];
     sa = PHF_R(0.0);
@@ -444,12 +509,11 @@ static radar_set radar_pieces(sample_ctx *c, int n_pieces, radar_set rmask[SAMPL
         t1 = (phf_real)j1 / (phf_real)np;
         b = centre_at(c, t1);
         sb = horner5(c->ps, t1);
-        rmask[p] = disc_reach(c, all, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)),
-                              PHF_R(0.5) * (sb - sa) * (PHF_R(1.0) + PHF_R(1e-9)) + PHF_R(1e-9), r);
+        rmask[p] = disc_reach(c, phf_v2_scale(phf_v2_add(a, b), PHF_R(0.5)), half_arc(sa, sb));
+        all |= rmask[p];
         a = b;
         sa = sb;
     }
-    for (p = 0, all = 0u; p < n_pieces; ++p) all |= rmask[p];
     return all;
 }
 
@@ -545,8 +609,8 @@ static void frame_at(const sample_ctx *c, phf_real t, int tangent, int rate, phf
 }
 
 /* The radars of `radars` whose reach holds the centre at t (km), into
- * hit[] (map indices; every slot lies within the safety radius of the
- * centre, so only these can hold a UAV); returns their number.  Done by
+ * hit[] (map indices; every UAV lies within limits.slot_reach of the
+ * centre, so only these can hold one); returns their number.  Done by
  * the caller before sample_point, so that a sample with no radar in reach
  * and no limits to check costs no call. */
 static int centre_hits(const sample_ctx *c, phf_real t, radar_set radars, phf_vec2 *pos, short hit[PHF_MAX_RADARS])
@@ -631,27 +695,16 @@ static void refine_limits(const sample_ctx *c, phf_real t0, phf_real t1, phf_sam
 
 void phf_plan_sample_segment(const phf_plan_scratch *x, const phf_ph5 *seg, phf_sample_sums *out)
 {
-    const phf_formation *f = &x->sc->formation;
-    const phf_threat_map *map = &x->sc->map;
     sample_ctx c;
-    box2 box;
     unsigned lim_mask;
     radar_set rad_any, rmask[SAMPLE_PIECES];
     short hit[PHF_MAX_RADARS];
-    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p, q;
+    int np = x->np_seg, n_pieces = SAMPLE_PIECES, p;
     phf_real w_in = PHF_R(1.0) / (phf_real)np, w_end = PHF_R(0.5) * w_in;   /* trapezoid weights */
     while (n_pieces > np) n_pieces /= 2;   /* a power of two, at most N_p pieces */
     c.x = x;
     c.seg = seg;
     c.L = &x->limits;
-    box = control_box(seg);
-    c.n_near = 0;
-    for (q = 0; q < map->n_radars; ++q)
-        if (radar_near(&box, &map->radar[q], f->safety_radius)) {
-            phf_real reach = map->radar[q].radius + f->safety_radius;
-            c.reach2[c.n_near] = reach * reach;
-            c.near[c.n_near++] = q;
-        }
     lim_mask = limit_pieces(&c, n_pieces);
     rad_any = radar_pieces(&c, n_pieces, rmask);
     if (!(lim_mask | rad_any)) return;
