@@ -1443,9 +1443,12 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
                   && energy_near_axis(z[i], z[1 - i], PHF_R(4.0) * ia, &ne[i], &nsa[i], &kap[i], &kapa[i], &lq[i]) == 0;
         if (!near[i] && !(y >= PHF_R(0.01) * (y + dx))) return -1;
     }
-    /* The second pole's reciprocal distances are the first's, bit for bit:
-     * 1 / (z1 - z0) = -A, 1 / (z1 - conj z0) = -conj v (cx_inv commutes
-     * with the exact negation and conjugation). */
+    /* The second pole's reciprocal distances are the first's: 1 / (z1 -
+     * z0) = -A, 1 / (z1 - conj z0) = -conj v (cx_inv commutes with the
+     * exact negation and conjugation; bit for bit up to the sign of a zero
+     * component, which no result depends on).  Made even where both poles
+     * are near the axis (and neither uses them): two inversions fewer
+     * wherever a pole is far. */
     A = cx_inv(phf_v2_sub(z[0], z[1]));
     v = cx_inv(phf_v2(z[0].x - z[1].x, z[0].y + z[1].y));
     for (i = 0; i < 2; ++i, A = phf_v2(-A.x, -A.y), v.x = -v.x) {

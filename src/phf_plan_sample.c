@@ -241,20 +241,32 @@ static void part_split(const part_coefs *p, phf_real r, part_coefs *lo, part_coe
         }                                                                         \
     } while (0)
 
+/* Coefficients compared by products (max_ratio) must lie within
+ * [RATIO_MIN, RATIO_MAX] (or be a numerator 0), so that no product
+ * overflows or underflows: the degree-16 coefficients grow like sigma^4 M,
+ * and an overflowed product would keep the wrong `worst` (a bound too
+ * small).  Outside that range the bound is HUGE_VAL (proves nothing: the
+ * samples are evaluated). */
+#define RATIO_MIN PHF_R(1e-150)
+#define RATIO_MAX PHF_R(1e150)
+
 /* max_k |num_k| / den_k over k = 0 .. d (every den_k > 0, else HUGE_VAL),
  * compared without dividing. */
 static phf_real max_ratio(const phf_real *num, const phf_real *den, int d)
 {
     int i, worst = 0;
     for (i = 0; i <= d; ++i) {
-        if (!(den[i] > PHF_R(0.0))) return (phf_real)HUGE_VAL;
-        if (phf_fabs(num[i]) * den[worst] > phf_fabs(num[worst]) * den[i]) worst = i;
+        phf_real a = phf_fabs(num[i]);
+        if (!(den[i] >= RATIO_MIN && den[i] <= RATIO_MAX) || !(a <= RATIO_MAX) ||
+            (a > PHF_R(0.0) && a < RATIO_MIN))
+            return (phf_real)HUGE_VAL;
+        if (a * den[worst] > phf_fabs(num[worst]) * den[i]) worst = i;
     }
     return phf_fabs(num[worst]) / den[worst];
 }
 
 /* The part within every limit by the tighter bounds, given the cheap ones
- * k, kp (which failed)?  These come from ratios of coefficients of one
+ * k, kp (which failed, for the curvature or, with `rate`, for the UAVs)?  These come from ratios of coefficients of one
  * degree: with every (sigma^2)_i > 0, |N| <= max_i |N^(8)_i| / (sigma^2)_i
  * sigma^2 (N raised to degree 8), so |kappa| <= 2 max_i |N^(8)_i| /
  * (sigma^2)_i, and likewise |dkappa/ds| <= 2 max_i |M^(16)_i| / (sigma^4)_i.
@@ -271,9 +283,12 @@ static phf_real max_ratio(const phf_real *num, const phf_real *den, int d)
 static int within_tight(const sample_ctx *c, const phf_sample_limits *L, const part_coefs *q, int rate, phf_real k,
                         phf_real kp)
 {
-    static const phf_real c3[4] = { 1, 3, 3, 1 }, c4[5] = { 1, 4, 6, 4, 1 }, c5[6] = { 1, 5, 10, 10, 5, 1 };
-    static const phf_real c6[7] = { 1, 6, 15, 20, 15, 6, 1 };
-    static const phf_real c11[12] = { 1, 11, 55, 165, 330, 462, 462, 330, 165, 55, 11, 1 };
+    static const phf_real c3[4] = { PHF_R(1.0), PHF_R(3.0), PHF_R(3.0), PHF_R(1.0) };
+    static const phf_real c4[5] = { PHF_R(1.0), PHF_R(4.0), PHF_R(6.0), PHF_R(4.0), PHF_R(1.0) };
+    static const phf_real c5[6] = { PHF_R(1.0), PHF_R(5.0), PHF_R(10.0), PHF_R(10.0), PHF_R(5.0), PHF_R(1.0) };
+    static const phf_real c6[7] = { PHF_R(1.0), PHF_R(6.0), PHF_R(15.0), PHF_R(20.0), PHF_R(15.0), PHF_R(6.0), PHF_R(1.0) };
+    static const phf_real c11[12] = { PHF_R(1.0), PHF_R(11.0), PHF_R(55.0), PHF_R(165.0), PHF_R(330.0), PHF_R(462.0),
+                                      PHF_R(462.0), PHF_R(330.0), PHF_R(165.0), PHF_R(55.0), PHF_R(11.0), PHF_R(1.0) };
     static const phf_real inv_c8[9] = { PHF_R(1.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) / PHF_R(28.0),
                                         PHF_R(1.0) / PHF_R(56.0), PHF_R(1.0) / PHF_R(70.0), PHF_R(1.0) / PHF_R(56.0),
                                         PHF_R(1.0) / PHF_R(28.0), PHF_R(1.0) / PHF_R(8.0), PHF_R(1.0) };

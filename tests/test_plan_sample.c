@@ -78,6 +78,20 @@ static int certified_within(const phf_scenario *sc, const phf_ph5 *seg, double k
     return 1;
 }
 
+/* A random Hermite segment from p0 (km) along a random direction: chord
+ * 2 .. 30 km times `scale`, end headings within 1.2 rad of the chord,
+ * moduli 0.3 .. 1.6 chords; 0 when phf_ph5_hermite refuses the data. */
+static int random_segment(phf_rng *rng, phf_vec2 p0, double scale, phf_ph5 *seg)
+{
+    double len = scale * test_uniform(rng, 2.0, 30.0), dir = test_uniform(rng, -PHF_PI, PHF_PI);
+    double th0 = dir + test_uniform(rng, -1.2, 1.2), th1 = dir + test_uniform(rng, -1.2, 1.2);
+    phf_vec2 p1;
+    p1.x = p0.x + len * cos(dir);
+    p1.y = p0.y + len * sin(dir);
+    return phf_ph5_hermite(p0, th0, len * test_uniform(rng, 0.3, 1.6), p1, th1, len * test_uniform(rng, 0.3, 1.6),
+                           seg) == PHF_OK;
+}
+
 /* Random Hermite segments around the paper's map: some cross radars, some
  * turn too hard for the formation, most do neither.  The fast sums are
  * those of every sample, except that a limit excess the samples miss may
@@ -102,18 +116,12 @@ START_TEST(test_screened_sums_equal_full_sums)
     for (trial = 0; trial < 4000; ++trial) {
         phf_sample_sums fast = { 0.0, 0, 0.0 }, full = { 0.0, 0, 0.0 };
         int radars_hit;
-        phf_vec2 p0, p1;
+        phf_vec2 p0;
         phf_ph5 seg;
-        double len = test_uniform(&rng, 2.0, 30.0), dir = test_uniform(&rng, -PHF_PI, PHF_PI);
-        double th0 = dir + test_uniform(&rng, -1.2, 1.2), th1 = dir + test_uniform(&rng, -1.2, 1.2);
         const phf_radar *rd = &sc.map.radar[phf_rng_below(&rng, (uint32_t)sc.map.n_radars)];
         p0.x = rd->center.x + test_uniform(&rng, -15.0, 15.0);
         p0.y = rd->center.y + test_uniform(&rng, -15.0, 15.0);
-        p1.x = p0.x + len * cos(dir);
-        p1.y = p0.y + len * sin(dir);
-        if (phf_ph5_hermite(p0, th0, len * test_uniform(&rng, 0.3, 1.6), p1, th1,
-                            len * test_uniform(&rng, 0.3, 1.6), &seg) != PHF_OK)
-            continue;
+        if (!random_segment(&rng, p0, 1.0, &seg)) continue;
         x.kappa_max = test_uniform(&rng, 0.05, 1.0);
         x.np_seg = nps[trial % 4];
         phf_plan_sample_setup(&x);
@@ -160,6 +168,51 @@ START_TEST(test_screened_sums_equal_full_sums)
 }
 END_TEST
 
+/* The same comparison with every length scaled by 2^s (the slots too) and
+ * the limits by 2^-s, so that kappa, the turn rates and the speeds are
+ * those of the unscaled problem times exact powers of two: at 2^170 ..
+ * 2^190 the screen's degree-16 products would overflow (a bound too
+ * small, which proved segments with a sampled excess) unless they are
+ * refused.  Checked: no sampled excess is ever skipped. */
+START_TEST(test_screens_hold_at_huge_scales)
+{
+    static phf_plan_scratch x;
+    phf_scenario sc, base;
+    phf_plan_settings set;
+    phf_rng rng;
+    int trial, u, n_violated = 0;
+    paper_pose_fill[0](&base, &set);
+    phf_rng_seed(&rng, 43u, 7u);
+    memset(&x, 0, sizeof x);
+    x.sc = &sc;
+    for (trial = 0; trial < 1500; ++trial) {
+        phf_sample_sums fast = { 0.0, 0, 0.0 }, full = { 0.0, 0, 0.0 };
+        double scale = ldexp(1.0, 170 + (int)phf_rng_below(&rng, 21u));
+        phf_vec2 p0;
+        phf_ph5 seg;
+        sc = base;
+        for (u = 0; u < sc.formation.n_slots; ++u) {
+            sc.formation.slot[u].x *= scale;
+            sc.formation.slot[u].y *= scale;
+            sc.formation.uav[u].turn_rate_max /= scale;
+        }
+        p0.x = scale * test_uniform(&rng, -50.0, 50.0);
+        p0.y = scale * test_uniform(&rng, -50.0, 50.0);
+        if (!random_segment(&rng, p0, scale, &seg)) continue;
+        x.kappa_max = test_uniform(&rng, 0.05, 1.0) / scale;
+        x.np_seg = 50;
+        phf_plan_sample_setup(&x);
+        phf_plan_sample_segment(&x, &seg, &fast);
+        sample_all(&x, &seg, &full, NULL);
+        if (full.violated) ck_assert_int_eq(fast.violated, 1);
+        ck_assert_msg(fast.violation >= full.violation * (1.0 - 1e-10), "trial %d: a sampled excess %.17g skipped (%.17g)",
+                      trial, full.violation, fast.violation);
+        n_violated += full.violated;
+    }
+    ck_assert_int_gt(n_violated, 100);
+}
+END_TEST
+
 Suite *make_suite(void);
 Suite *make_suite(void)
 {
@@ -167,6 +220,7 @@ Suite *make_suite(void)
     TCase *tc = tcase_create("screens");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_screened_sums_equal_full_sums);
+    tcase_add_test(tc, test_screens_hold_at_huge_scales);
     suite_add_tcase(s, tc);
     return s;
 }
