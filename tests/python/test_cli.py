@@ -51,9 +51,9 @@ def _binary_is_built():
 PRE_EXISTING = "pre-existing content, must survive a failed run\n"
 
 
-def run(*args, stdin=None, timeout=300):
+def run(*args, stdin=None, timeout=300, cwd=None):
     return subprocess.run([str(PHF_PLAN), *map(str, args)], input=stdin, capture_output=True,
-                          text=True, timeout=timeout)
+                          text=True, timeout=timeout, cwd=cwd)
 
 
 def paper(n=1):
@@ -278,6 +278,55 @@ def test_unknown_optimizer_option_lists_the_registry(tmp_path):
 ], ids=["dt-negative", "dt-nan", "dt-zero", "seed-word", "seed-negative", "unknown-option", "seed-no-value"])
 def test_bad_command_line_is_rejected(tmp_path, args, expect):
     assert_rejected(tmp_path, json.dumps(paper(1)), expect, extra=args)
+
+
+@pytest.mark.parametrize("args,expect", [
+    (("-o", "-q"), '-o: "-q" looks like an option'),
+    (("--output", "--quiet"), '--output: "--quiet" looks like an option'),
+    (("--svg", "-q"), '--svg: "-q" looks like an option'),
+    (("--svg", "-o", "x.svg"), '--svg: "-o" looks like an option'),
+    (("--optimizer", "-q"), '--optimizer: "-q" looks like an option'),
+    (("--optimizer", "-"), '--optimizer: "-" looks like an option'),
+    (("--seed", "-q"), '--seed: "-q" is not an integer'),
+    (("--dt", "--quiet"), '--dt: "--quiet" is not a number'),
+], ids=["o", "output", "svg", "svg-then-o", "optimizer", "optimizer-dash", "seed", "dt"])
+def test_option_is_not_taken_as_the_previous_options_value(tmp_path, args, expect):
+    """`-o -q` is a forgotten value: refused (exit 2, as --help documents),
+    the option named, no file called -q created, the plan not written."""
+    assert_rejected(tmp_path, json.dumps(paper(1)), expect, extra=args)
+    scen = tmp_path / "scenario.json"
+    p = run(scen, *args, cwd=tmp_path)
+    assert p.returncode == 2 and expect in p.stderr and p.stdout == ""
+    assert not (tmp_path / "-q").exists() and not (tmp_path / "--quiet").exists()
+    assert "see --help" in p.stderr or "is not" in p.stderr
+
+
+def quick_scenario(tmp_path):
+    doc = paper(1)
+    doc["planner"].update(generations=2, populations=1, particles=2)
+    scen = tmp_path / "s.json"
+    scen.write_text(json.dumps(doc))
+    return scen
+
+
+def test_a_file_whose_name_starts_with_a_dash(tmp_path):
+    scen = quick_scenario(tmp_path)
+    p = run(scen, "-q", "-o", "./-q", "--svg", "./-s.svg", cwd=tmp_path)
+    assert p.returncode in (0, 1), p.stderr
+    assert json.loads((tmp_path / "-q").read_text())["format"] == "phf-plan/1"
+    ET.parse(tmp_path / "-s.svg")
+
+
+def test_svg_to_standard_output(tmp_path):
+    scen, plan = quick_scenario(tmp_path), tmp_path / "plan.json"
+    p = run(scen, "-q", "-o", plan, "--svg", "-")
+    assert p.returncode in (0, 1), p.stderr
+    assert ET.fromstring(p.stdout).tag == "{http://www.w3.org/2000/svg}svg"
+    assert json.loads(plan.read_text())["format"] == "phf-plan/1"
+    for extra in ((), ("-o", "-")):       # the plan is on stdout already: exit 2
+        p = run(scen, "-q", "--svg", "-", *extra, cwd=tmp_path)
+        assert p.returncode == 2 and "--svg -: the plan already goes to standard output" in p.stderr
+        assert p.stdout == "" and not (tmp_path / "-").exists()
 
 
 def test_same_file_for_plan_and_svg_is_rejected(tmp_path):

@@ -33,14 +33,18 @@ static const char usage_text[] =
     "Plans a flyable reference path (quintic PH curves) for a formation of\n"
     "fixed-wing UAVs.  SCENARIO.json is a phf-scenario/1 document (\"-\": stdin).\n"
     "\n"
-    "  -o, --output PLAN.json  write the phf-plan/1 document there (default: stdout)\n"
-    "  --svg PLAN.svg          also draw the scenario and the plan as SVG\n"
+    "  -o, --output PLAN.json  write the phf-plan/1 document there (default or \"-\": stdout)\n"
+    "  --svg PLAN.svg          also draw the scenario and the plan as SVG (\"-\": stdout,\n"
+    "                          then -o must name a file)\n"
     "  --seed N                override planner.seed (0 .. 2^64-1)\n"
     "  --optimizer NAME        override planner.optimizer (one of the registered ones)\n"
     "  --dt SECONDS            per-UAV sample step of uavs[].samples (default 1)\n"
     "  -q, --quiet             no progress and no summary on stderr\n"
     "  -h, --help              this text\n"
     "  --version               the tool's and the library's versions\n"
+    "\n"
+    "An option's value is the next argument and may not start with \"-\" (a file\n"
+    "whose name does: ./-name).\n"
     "\n"
     "Exit status: 0 plan ok; 1 plan infeasible (still written, with its message);\n"
     "2 bad command line or scenario (nothing written); 3 output or memory error.\n";
@@ -123,6 +127,19 @@ static int parse_args(int argc, char **argv, options *o)
             snprintf(msg, sizeof msg, "%s: needs a value (see --help)", a);
             return input_error(msg);
         }
+        /* "-o -q" is a forgotten value, not a file named -q.  "-" alone is
+         * standard output for -o and --svg; --seed and --dt refuse every
+         * value that starts with "-" with their own message. */
+        if (takes && val[0] == '-' && (val[1] != '\0' || !strcmp(a, "--optimizer"))
+            && strcmp(a, "--seed") != 0 && strcmp(a, "--dt") != 0) {
+            if (!strcmp(a, "--optimizer"))
+                snprintf(msg, sizeof msg, "%s: \"%s\" looks like an option, not an optimiser name (see --help)",
+                         a, val);
+            else
+                snprintf(msg, sizeof msg, "%s: \"%s\" looks like an option, not a file name (for a file of "
+                         "that name write ./%s; see --help)", a, val, val);
+            return input_error(msg);
+        }
         if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
             o->output = val;
         } else if (!strcmp(a, "--svg")) {
@@ -157,6 +174,8 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (o->scenario == NULL)
         return input_error("no scenario given (see --help)");
+    if (o->svg && !strcmp(o->svg, "-") && (o->output == NULL || !strcmp(o->output, "-")))
+        return input_error("--svg -: the plan already goes to standard output; name a file with -o");
     if (o->output && o->svg && !strcmp(o->output, o->svg))
         return input_error("-o and --svg name the same file");
     return 0;
@@ -561,8 +580,9 @@ int main(int argc, char **argv)
         }
         o.tracks = tracks;
     }
-    if (cli_write_plan(plan_out.f ? plan_out.f : stdout, &o) != 0 || fflush(stdout) != 0
-        || (svg_out.f && cli_write_svg(svg_out.f, &o) != 0)) {
+    if (cli_write_plan(plan_out.f ? plan_out.f : stdout, &o) != 0
+        || ((svg_out.f || opt.svg) && cli_write_svg(svg_out.f ? svg_out.f : stdout, &o) != 0)
+        || fflush(stdout) != 0) {
         fprintf(stderr, "phf-plan: write error: %s\n", strerror(errno));
         rc = CLI_EXIT_IO;
         goto done;
