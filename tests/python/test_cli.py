@@ -329,6 +329,19 @@ def test_svg_to_standard_output(tmp_path):
         assert p.stdout == "" and not (tmp_path / "-").exists()
 
 
+def test_closed_standard_output_leaves_no_temporary(tmp_path):
+    """`phf-plan s.json --svg x.svg | head -c 1`: SIGPIPE on the plan's
+    write must not leave the SVG's temporary behind."""
+    scen = quick_scenario(tmp_path)
+    proc = subprocess.Popen([str(PHF_PLAN), str(scen), "-q", "--svg", str(tmp_path / "x.svg")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()                    # before the plan is written
+    proc.wait(timeout=120)
+    proc.stderr.close()
+    assert proc.returncode != 0
+    assert sorted(q.name for q in tmp_path.iterdir()) == ["s.json"]
+
+
 def test_same_file_for_plan_and_svg_is_rejected(tmp_path):
     assert_rejected(tmp_path, json.dumps(paper(1)), "same file", extra=("--svg", tmp_path / "plan.json"))
 

@@ -491,6 +491,9 @@ int main(int argc, char **argv)
 
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
+#ifdef SIGPIPE
+    signal(SIGPIPE, on_signal);   /* `phf-plan s.json --svg x.svg | head`: no temporary left */
+#endif
     rc = parse_args(argc, argv, &opt);
     if (rc != 0)
         return rc == 1 ? CLI_EXIT_OK : rc;
