@@ -144,11 +144,36 @@ def test_optimizer_budget_progress():
         phf.plan(paper(), optimizer="nope")
     doc = paper()
     doc["planner"]["optimizer"] = "nlopt:none"
-    with pytest.raises(ValueError, match="^planner.optimizer: unknown optimiser"):
+    with pytest.raises(phf.ScenarioError, match="^planner.optimizer: unknown optimiser") as ei:
         phf.plan(doc)
+    # A scenario error like every other (doc/PYTHON.md): .path, and the valid names.
+    assert ei.value.path == "planner.optimizer"
+    assert ei.value.reason.startswith('unknown optimiser "nlopt:none" (available: ')
+    assert all(name in ei.value.reason for name in phf.optimizers())
     for bad in ({"seed": -1}, {"budget": 1.5}, {"dt": 0.0}, {"dt": float("nan")}):
         with pytest.raises(ValueError):
             phf.plan(paper(), **bad)
+
+
+@pytest.mark.skipif(not PHF_PLAN.exists(), reason="the phf-plan CLI is not built")
+def test_unknown_optimizer_is_reported_like_other_scenario_errors(tmp_path):
+    """The CLI: exit 2, "phf-plan: FILE: planner.optimizer: ...", as for any
+    scenario error; its text is the bindings' ScenarioError's."""
+    doc = paper()
+    doc["planner"]["optimizer"] = "nope"
+    f = tmp_path / "s.json"
+    f.write_text(json.dumps(doc))
+    r = subprocess.run([str(PHF_PLAN), str(f), "-o", str(tmp_path / "out.json"), "--quiet"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stdout == "" and not (tmp_path / "out.json").exists()
+    with pytest.raises(phf.ScenarioError) as ei:
+        phf.plan(doc)
+    cli = r.stderr.strip()
+    assert cli.startswith("phf-plan: %s: planner.optimizer: " % f), cli
+    if phf.PLUGIN_PATH is not None or "nlopt:" not in cli:     # the same registry on both sides
+        assert cli == "phf-plan: %s: %s" % (f, ei.value)
+    else:
+        assert cli.startswith("phf-plan: %s: %s" % (f, ei.value)[:-1])
 
 
 def test_warm_start(plan1):

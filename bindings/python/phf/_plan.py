@@ -6,7 +6,7 @@ import math
 from . import _lib as L
 from . import LIB, STATUS_CODES, _call, _need, error_for, read_scenario, status_name, status_str
 from . import _registry, _registry_names, kappa_max
-from ._scenario import ScenarioSpec
+from ._scenario import ScenarioError, ScenarioSpec
 
 _byref = ctypes.byref
 DT_MIN, DT_MAX = 1e-3, 1e6
@@ -103,7 +103,9 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
     so far is returned, with "stopped": true).  warm_start: a previous plan
     dict (its waypoints seed the optimiser).
 
-    Raises ValueError for a bad scenario or argument ("json.path: reason"),
+    Raises ValueError for a bad argument, ScenarioError (a ValueError with
+    .path) for a bad scenario ("json.path: reason", an unknown
+    planner.optimizer included),
     PhfError when the library rejects the scenario.  A scenario with no path
     (blocked start, unreachable goal, a formation that cannot fly) gives a
     plan with status "infeasible" and a message, as the CLI does."""
@@ -122,9 +124,10 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
     opt = ctypes.POINTER(L.Optimizer)()
     if not isinstance(want, str) or LIB.fn("phf_opt_registry_find")(_byref(reg), want.encode(), _byref(opt)) != 0 \
             or not opt:
-        raise ValueError('%s: unknown optimiser "%s" (available: %s)'
-                         % ("optimizer" if optimizer is not None else "planner.optimizer", want,
-                            _registry_names(reg)))
+        why = 'unknown optimiser "%s" (available: %s)' % (want, _registry_names(reg))
+        if optimizer is None:            # from the scenario: a scenario error, as the CLI says
+            raise ScenarioError("planner.optimizer", why)
+        raise ValueError("optimizer: " + why)
     s.optimizer = opt
     used_name = opt.contents.name.decode()
     failure = []
