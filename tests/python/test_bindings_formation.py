@@ -112,7 +112,7 @@ def test_infeasible_and_bad_formations():
     with pytest.raises(phf.InfeasibleError) as ei:
         phf.kappa_max(slow)
     assert ei.value.status == "PHF_E_INFEASIBLE" and ei.value.detail["limit"] == "speed_min"
-    with pytest.raises(ValueError, match=r"formation.slots\[0\]: 0.5 km from the centre, outside safety_radius 0.4500"):
+    with pytest.raises(ValueError, match=r"formation.slots\[0\]: 0.5 km from the centre, outside safety_radius 0.45 km$"):
         phf.kappa_max(dict(PAPER, safety_radius=0.45))
     with pytest.raises(ValueError, match=r"formation.uav.speed_max: must be > speed_min"):
         phf.kappa_max(dict(PAPER, uav={"speed_min": 80.0, "speed_max": 80.0, "turn_rate_max": 0.1}))

@@ -50,7 +50,15 @@ BAD = [
     (["formation", "slots"], [], "formation.slots: needs at least one slot"),
     (["formation", "slots", 2], [-0.3, 0.4], "formation.slots[2]: same position as formation.slots[1]"),
     (["formation", "slots", 0], [0.7, 0.0],
-     "formation.slots[0]: 0.69999999999999996 km from the centre, outside safety_radius 0.59999999999999998 km"),
+     "formation.slots[0]: 0.7 km from the centre, outside safety_radius 0.6 km"),
+    # numbers are shown as the shortest text that reads back as the same double
+    (["formation", "slots", 0], [0.6, 1e-6], "formation.slots[0]: 0.6000000000008333 km from the centre, "
+     "outside safety_radius 0.6 km"),
+    (["start"], [1e20, 0.30000000000000004, 0],
+     "start: (1e+20, 0.30000000000000004) lies outside the area [-5, 135] x [-5, 85]"),
+    (["goal"], [12345678901234.5, 1.5e-7, 0],
+     "goal: (12345678901234.5, 1.5e-07) lies outside the area [-5, 135] x [-5, 85]"),
+    (["planner", "seed"], 2.0 ** 60, "planner.seed: must be <= 9007199254740992"),
     (["formation", "speed"], True, "formation.speed: expected a number, got a boolean"),
     (["formation", "speed"], float("inf"), "formation.speed: not a finite number"),
     (["formation", "safety_radius"], ..., "formation.safety_radius: missing (required)"),
@@ -105,6 +113,22 @@ def test_bad_scenarios(path, value, message, tmp_path):
     assert str(ei.value) == message
     if PHF_PLAN.exists():
         assert cli_message(tmp_path, text) == message
+
+
+def test_numbers_in_messages_are_the_shortest_that_round_trip():
+    import random
+    from phf._scenario import _g
+    rng = random.Random(5)
+    values = [0.6, 0.1 + 0.2, 80.0, 500.0, 1e15, 1e16, 2.0 ** 53, 1e-5, 1.5e-7, -3.25, 5e-324, 1.7976931348623157e308]
+    values += [rng.uniform(-200, 200) for _ in range(300)] + [10 ** rng.uniform(-8, 20) for _ in range(300)]
+    for v in values:
+        t = _g(v)
+        assert float(t) == v, (v, t)
+        # as few significant digits as Python's repr (the shortest round trip)
+        digits = lambda x: len(x.lower().split("e")[0].lstrip("-").replace(".", "").strip("0"))
+        assert digits(t) == digits(repr(v)), (v, t, repr(v))
+        if 1e-4 <= abs(v) < 1e16:
+            assert "e" not in t, (v, t)            # 80, not 8e+01
 
 
 TEXTS = [

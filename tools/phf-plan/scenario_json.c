@@ -35,6 +35,30 @@ static int fail(reader *rd, const char *path, const char *fmt, ...)
     return -1;
 }
 
+/* Room for one number in a message. */
+#define NUM_MAX 32
+
+/* v for a human: the shortest %.Ng (N <= 17) that reads back as v, so the
+ * user's 0.6 is shown as 0.6, not 0.59999999999999998; like Python's repr,
+ * without an exponent below 1e16 (80, not 8e+01).  (The plan document keeps
+ * %.17g; doc/FORMATS.md.)  The Python reader's _g says the same. */
+static const char *num(char buf[NUM_MAX], double v)
+{
+    const char *e;
+    int p;
+    for (p = 1; p <= 17; p++) {
+        double back;
+        snprintf(buf, NUM_MAX, "%.*g", p, v);
+        back = strtod(buf, NULL);
+        if (!(back < v) && !(back > v))
+            break;
+    }
+    e = strchr(buf, 'e');
+    if (e != NULL && e[1] == '+' && atoi(e + 2) < 16)
+        snprintf(buf, NUM_MAX, "%.*g", atoi(e + 2) + 1, v);
+    return buf;
+}
+
 /* path.key (or key at the top level). */
 /* (Paths longer than PATH_MAX_LEN are cut: they only name the place.) */
 static void path_key(char *buf, const char *path, const char *key)
@@ -153,16 +177,18 @@ static int get_integer(reader *rd, const cJSON *it, const char *path, double lo,
                        const char *capacity, double *out)
 {
     double v;
+    char b[2][NUM_MAX];
     if (get_number(rd, it, path, &v) != 0)
         return -1;
     if (floor(v) < v || floor(v) > v)
         return fail(rd, path, "must be an integer");
     if (v < lo)
-        return fail(rd, path, "must be >= %.17g", lo);
+        return fail(rd, path, "must be >= %s", num(b[0], lo));
     if (v > hi) {
         if (capacity)
-            return fail(rd, path, "%.17g exceeds this build's capacity %s = %.17g", v, capacity, hi);
-        return fail(rd, path, "must be <= %.17g", hi);
+            return fail(rd, path, "%s exceeds this build's capacity %s = %s", num(b[0], v), capacity,
+                        num(b[1], hi));
+        return fail(rd, path, "must be <= %s", num(b[0], hi));
     }
     *out = v;
     return 0;
@@ -198,14 +224,14 @@ static int get_limits(reader *rd, const cJSON *it, const char *path, phf_uav_lim
 {
     static const char *const keys[] = {"speed_min", "speed_max", "turn_rate_max", NULL};
     double lo, hi, w;
-    char sub[PATH_MAX_LEN];
+    char sub[PATH_MAX_LEN], b[NUM_MAX];
     if (check_object(rd, it, path, keys) != 0 || get_positive(rd, it, path, "speed_min", 1, &lo) != 0
         || get_positive(rd, it, path, "speed_max", 1, &hi) != 0
         || get_positive(rd, it, path, "turn_rate_max", 1, &w) != 0)
         return -1;
     if (!(hi > lo)) {
         path_key(sub, path, "speed_max");
-        return fail(rd, sub, "must be > speed_min (%.17g)", lo);
+        return fail(rd, sub, "must be > speed_min (%s)", num(b, lo));
     }
     lim->speed_min = lo;
     lim->speed_max = hi;
@@ -240,6 +266,7 @@ static int read_formation(reader *rd, const cJSON *fo, phf_formation *f)
     f->safety_radius = r;
     for (c = slots->child, i = 0; c != NULL; c = c->next, i++) {
         double d;
+        char b[2][NUM_MAX];
         path_index(sub, "formation.slots", i);
         if (get_numbers(rd, c, sub, 2, xy) != 0)
             return -1;
@@ -247,7 +274,8 @@ static int read_formation(reader *rd, const cJSON *fo, phf_formation *f)
         f->slot[i].y = xy[1];
         d = sqrt(xy[0] * xy[0] + xy[1] * xy[1]);
         if (d > r * (1.0 + 1e-12))
-            return fail(rd, sub, "%.17g km from the centre, outside safety_radius %.17g km", d, r);
+            return fail(rd, sub, "%s km from the centre, outside safety_radius %s km", num(b[0], d),
+                        num(b[1], r));
         for (j = 0; j < i; j++)
             if (!(f->slot[j].x < xy[0] || f->slot[j].x > xy[0]) && !(f->slot[j].y < xy[1] || f->slot[j].y > xy[1]))
                 return fail(rd, sub, "same position as formation.slots[%d]", j);
@@ -278,11 +306,13 @@ static int read_formation(reader *rd, const cJSON *fo, phf_formation *f)
 static int read_pose(reader *rd, const cJSON *it, const char *path, const double area[4], phf_pose *p)
 {
     double v[3];
+    char b[6][NUM_MAX];
     if (get_numbers(rd, it, path, 3, v) != 0)
         return -1;
     if (v[0] < area[0] || v[0] > area[2] || v[1] < area[1] || v[1] > area[3])
-        return fail(rd, path, "(%.17g, %.17g) lies outside the area [%.17g, %.17g] x [%.17g, %.17g]",
-                    v[0], v[1], area[0], area[2], area[1], area[3]);
+        return fail(rd, path, "(%s, %s) lies outside the area [%s, %s] x [%s, %s]", num(b[0], v[0]),
+                    num(b[1], v[1]), num(b[2], area[0]), num(b[3], area[2]), num(b[4], area[1]),
+                    num(b[5], area[3]));
     p->x = v[0];
     p->y = v[1];
     p->heading = v[2];

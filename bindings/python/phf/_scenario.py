@@ -25,8 +25,16 @@ class ScenarioError(ValueError):
 
 
 def _g(v):
-    """C's %.17g."""
-    return "%.17g" % v
+    """v for a human: the shortest %.Ng (N <= 17) that reads back as v (0.6,
+    not 0.59999999999999998), without an exponent below 1e16 (80, not
+    8e+01), as the CLI's reader says it (scenario_json.c num())."""
+    for p in range(1, 18):
+        s = "%.*g" % (p, v)
+        if float(s) == v:
+            break
+    if "e+" in s and int(s.split("e+")[1]) < 16:
+        s = "%.*g" % (int(s.split("e+")[1]) + 1, v)
+    return s
 
 
 def _type_name(v):
