@@ -38,12 +38,16 @@ def put(doc, path, value):
 BAD = [
     (["format"], ..., "format: missing (required)"),
     (["format"], "phf-scenario/2", 'format: expected the string "phf-scenario/1"'),
-    (["radar"], [], "radar: unknown key"),
+    (["radar"], [], 'radar: unknown key (did you mean "radars"?)'),
     (["area"], [0, 0, 0, 10], "area: xmin >= xmax"),
     (["area"], [0, 0, 10], "area: expected 4 numbers, got 3"),
     (["formation", "uav", "speed_min"], 0, "formation.uav.speed_min: must be > 0"),
     (["formation", "uav", "speed_max"], 50.0, "formation.uav.speed_max: must be > speed_min (80)"),
-    (["formation", "uav", "turn"], 1, "formation.uav.turn: unknown key"),
+    (["formation", "uav", "turn"], 1, "formation.uav.turn: unknown key"),    # nothing close: no hint
+    (["formation", "speeed"], 1, 'formation.speeed: unknown key (did you mean "speed"?)'),
+    (["formation", "uav", "speedmin"], 1, 'formation.uav.speedmin: unknown key (did you mean "speed_min"?)'),
+    (["obstacle"], [], 'obstacle: unknown key (did you mean "obstacles"?)'),
+    (["planner", "optimiser"], "hpsga", 'planner.optimiser: unknown key (did you mean "optimizer"?)'),
     (["formation", "uav"], [{"speed_min": 80, "speed_max": 125, "turn_rate_max": 0.1}],
      "formation.uav: 1 entries for 3 slots"),
     (["formation", "uav"], "fast", "formation.uav: expected an object or an array of objects, got a string"),
@@ -76,7 +80,7 @@ BAD = [
     (["planner", "generations"], 1.5, "planner.generations: must be an integer"),
     (["planner", "particles"], 1, "planner.particles: must be >= 2"),
     (["planner", "seed"], -1, "planner.seed: must be >= 0"),
-    (["planner", "weights", "lenght"], 0.1, "planner.weights.lenght: unknown key"),
+    (["planner", "weights", "lenght"], 0.1, 'planner.weights.lenght: unknown key (did you mean "length"?)'),
     (["planner", "weights", "radar"], -0.1, "planner.weights.radar: must be >= 0"),
     (["planner", "continuity"], "G3", 'planner.continuity: unknown value "G3" (expected "G1" or "G2")'),
     (["planner", "optimizer"], "", "planner.optimizer: name must have 1 to 63 characters"),
@@ -129,6 +133,61 @@ def test_numbers_in_messages_are_the_shortest_that_round_trip():
         assert digits(t) == digits(repr(v)), (v, t, repr(v))
         if 1e-4 <= abs(v) < 1e16:
             assert "e" not in t, (v, t)            # 80, not 8e+01
+
+
+def _keys_of_the_format():
+    """Where each object's allowed keys live, as (path to the object, keys)."""
+    return [([], ("format", "name", "area", "formation", "start", "goal", "obstacles", "radars", "planner")),
+            (["formation"], ("slots", "safety_radius", "speed", "uav")),
+            (["formation", "uav"], ("speed_min", "speed_max", "turn_rate_max")),
+            (["obstacles", 0], ("type", "box")), (["radars", 1], ("center", "radius")),
+            (["planner"], ("seed", "populations", "particles", "generations", "migration_interval", "weights",
+                           "samples_per_segment", "optimizer", "continuity")),
+            (["planner", "weights"], ("length", "bending", "radar"))]
+
+
+def test_did_you_mean_matches_the_cli(tmp_path):
+    """Misspelt keys (a letter dropped, doubled, swapped, changed; a prefix;
+    noise): the hint is difflib.get_close_matches' and the CLI's is the same."""
+    import difflib
+    import random
+    rng = random.Random(11)
+    cases = []
+    for where, keys in _keys_of_the_format():
+        for key in keys:
+            for _ in range(4):
+                w, i = list(key), rng.randrange(len(key))
+                op = rng.randrange(5)
+                if op == 0:
+                    del w[i]
+                elif op == 1:
+                    w.insert(i, w[i])
+                elif op == 2 and i + 1 < len(w):
+                    w[i], w[i + 1] = w[i + 1], w[i]
+                elif op == 3:
+                    w[i] = rng.choice("abcdefgz_")
+                else:
+                    w = list(key[:rng.randrange(1, len(key) + 1)] + rng.choice(["", "s", "_x", "é"]))
+                word = "".join(w)
+                if word not in keys:
+                    cases.append((where, word, keys))
+        cases.append((where, "zzzz", keys))
+    hinted = 0
+    for n, (where, word, keys) in enumerate(cases):
+        doc = put(paper(), where + [word], 1)
+        with pytest.raises(phf.ScenarioError) as ei:
+            phf.read_scenario(doc)
+        close = difflib.get_close_matches(word, keys, n=1)
+        path = ".".join(str(p) for p in where).replace(".0", "[0]").replace(".1", "[1]")
+        path = (path + "." if path else "") + word
+        expect = "%s: unknown key" % path + (' (did you mean "%s"?)' % close[0] if close else "")
+        assert str(ei.value) == expect
+        hinted += bool(close)
+        if PHF_PLAN.exists():
+            sub = tmp_path / str(n)
+            sub.mkdir()
+            assert cli_message(sub, json.dumps(doc, ensure_ascii=False)) == expect
+    assert hinted > len(cases) // 2 and hinted < len(cases)
 
 
 TEXTS = [

@@ -100,9 +100,10 @@ def many_slots(doc, n):
 
 # (id, scenario text, substring of the error: the JSON path and the reason)
 BAD_SCENARIOS = [
-    ("unknown-top-key", lambda: mutated(lambda d: d.update(radar=[])), "radar: unknown key"),
+    ("unknown-top-key", lambda: mutated(lambda d: d.update(radar=[])),
+     'radar: unknown key (did you mean "radars"?)'),
     ("unknown-nested-key", lambda: mutated(lambda d: d["formation"]["uav"].update(speedmin=1)),
-     "formation.uav.speedmin: unknown key"),
+     'formation.uav.speedmin: unknown key (did you mean "speed_min"?)'),
     ("unknown-planner-key", lambda: mutated(lambda d: d["planner"]["weights"].update(lenght=1)),
      "planner.weights.lenght: unknown key"),
     ("missing-area", lambda: mutated(lambda d: del_path(d, "area")), "area: missing"),

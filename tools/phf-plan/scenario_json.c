@@ -111,6 +111,69 @@ static int check_duplicates(reader *rd, const cJSON *it, const char *path, int d
     return 0;
 }
 
+/* Python's difflib, for the "did you mean" hint of an unknown key, step for
+ * step so that the Python reader (bindings/python/phf/_scenario.py) gives the
+ * same hint: SequenceMatcher(None, a, b).ratio() and get_close_matches(word,
+ * allowed, n=1) (cutoff 0.6; the best ratio, a tie to the greater name).
+ * Bytes are the elements, as the Python reader compares the UTF-8 bytes. */
+#define HINT_MAX 64   /* no key of the format is longer than 20: 2 M / T < 0.6 beyond 64 */
+
+/* The longest matching block of a[alo..ahi) and b[blo..bhi): earliest in a,
+ * then earliest in b (SequenceMatcher.find_longest_match, no junk). */
+static int longest_match(const char *a, int alo, int ahi, const char *b, int blo, int bhi, int *bi, int *bj)
+{
+    int len[2][HINT_MAX + 1], i, j, best = 0;
+    memset(len, 0, sizeof len);
+    *bi = alo;
+    *bj = blo;
+    for (i = alo; i < ahi; i++) {
+        int *cur = len[(i - alo) & 1], *prev = len[(i - alo + 1) & 1];
+        for (j = blo; j < bhi; j++) {
+            int k = a[i] == b[j] ? (j > blo && i > alo ? prev[j - blo - 1] : 0) + 1 : 0;
+            cur[j - blo] = k;
+            if (k > best) {
+                best = k;
+                *bi = i - k + 1;
+                *bj = j - k + 1;
+            }
+        }
+    }
+    return best;
+}
+
+/* Sum of the sizes of SequenceMatcher.get_matching_blocks(). */
+static int matching_chars(const char *a, int alo, int ahi, const char *b, int blo, int bhi)
+{
+    int i, j, k = longest_match(a, alo, ahi, b, blo, bhi, &i, &j);
+    if (k == 0)
+        return 0;
+    return k + (alo < i && blo < j ? matching_chars(a, alo, i, b, blo, j) : 0)
+           + (i + k < ahi && j + k < bhi ? matching_chars(a, i + k, ahi, b, j + k, bhi) : 0);
+}
+
+/* The allowed key closest to word with a ratio >= 0.6, or NULL. */
+static const char *close_match(const char *word, const char *const *allowed)
+{
+    const char *best = NULL;
+    double best_ratio = 0.0;
+    int k, lw = (int)strlen(word);
+    if (lw > HINT_MAX)
+        return NULL;
+    for (k = 0; allowed[k] != NULL; k++) {
+        int la = (int)strlen(allowed[k]);
+        double ratio;
+        if (la > HINT_MAX || la + lw == 0)
+            continue;
+        ratio = 2.0 * matching_chars(allowed[k], 0, la, word, 0, lw) / (double)(la + lw);
+        if (ratio >= 0.6 && (best == NULL || ratio > best_ratio
+                             || (!(ratio < best_ratio) && strcmp(allowed[k], best) > 0))) {
+            best = allowed[k];
+            best_ratio = ratio;
+        }
+    }
+    return best;
+}
+
 /* obj must be an object whose keys are all in allowed[] (NULL-terminated). */
 static int check_object(reader *rd, const cJSON *obj, const char *path, const char *const *allowed)
 {
@@ -124,7 +187,10 @@ static int check_object(reader *rd, const cJSON *obj, const char *path, const ch
             if (strcmp(allowed[k], c->string) == 0)
                 known = 1;
         if (!known) {
+            const char *hint = close_match(c->string, allowed);
             path_key(sub, path, c->string);
+            if (hint != NULL)
+                return fail(rd, sub, "unknown key (did you mean \"%s\"?)", hint);
             return fail(rd, sub, "unknown key");
         }
     }

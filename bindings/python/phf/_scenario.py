@@ -4,6 +4,7 @@ It follows the phf-plan CLI's reader (tools/phf-plan/scenario_json.c) rule for
 rule and message for message: the first problem is reported as
 ``"json.path: reason"`` in a ValueError.
 """
+import difflib
 import json
 import math
 from pathlib import Path
@@ -149,7 +150,15 @@ def _check_object(obj, path, allowed):
         raise ScenarioError(path, "expected an object, got %s" % _type_name(obj))
     for k in obj:
         if k not in allowed:
-            raise ScenarioError(_key(path, k), "unknown key")
+            raise ScenarioError(_key(path, k), "unknown key" + _did_you_mean(k, allowed))
+
+
+def _did_you_mean(key, allowed):
+    """' (did you mean "radars"?)' when an allowed key is close to key
+    (difflib.get_close_matches), else "".  On the UTF-8 bytes, as the CLI's
+    reader (scenario_json.c close_match) compares them."""
+    close = difflib.get_close_matches(key.encode("utf-8", "surrogatepass"), [a.encode() for a in allowed], n=1)
+    return ' (did you mean "%s"?)' % close[0].decode() if close else ""
 
 
 def _get(obj, path, key, required):
