@@ -4,6 +4,7 @@ It follows the phf-plan CLI's reader (tools/phf-plan/scenario_json.c) rule for
 rule and message for message: the first problem is reported as
 ``"json.path: reason"`` in a ValueError.
 """
+import difflib
 import json
 import math
 from pathlib import Path
@@ -25,8 +26,16 @@ class ScenarioError(ValueError):
 
 
 def _g(v):
-    """C's %.17g."""
-    return "%.17g" % v
+    """v for a human: the shortest %.Ng (N <= 17) that reads back as v (0.6,
+    not 0.59999999999999998), without an exponent below 1e16 (80, not
+    8e+01), as the CLI's reader says it (scenario_json.c num())."""
+    for p in range(1, 18):
+        s = "%.*g" % (p, v)
+        if float(s) == v:
+            break
+    if "e+" in s and int(s.split("e+")[1]) < 16:
+        s = "%.*g" % (int(s.split("e+")[1]) + 1, v)
+    return s
 
 
 def _type_name(v):
@@ -141,7 +150,15 @@ def _check_object(obj, path, allowed):
         raise ScenarioError(path, "expected an object, got %s" % _type_name(obj))
     for k in obj:
         if k not in allowed:
-            raise ScenarioError(_key(path, k), "unknown key")
+            raise ScenarioError(_key(path, k), "unknown key" + _did_you_mean(k, allowed))
+
+
+def _did_you_mean(key, allowed):
+    """' (did you mean "radars"?)' when an allowed key is close to key
+    (difflib.get_close_matches), else "".  On the UTF-8 bytes, as the CLI's
+    reader (scenario_json.c close_match) compares them."""
+    close = difflib.get_close_matches(key.encode("utf-8", "surrogatepass"), [a.encode() for a in allowed], n=1)
+    return ' (did you mean "%s"?)' % close[0].decode() if close else ""
 
 
 def _get(obj, path, key, required):
