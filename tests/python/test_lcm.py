@@ -17,6 +17,7 @@ import importlib.util
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -66,9 +67,9 @@ def _env(**extra):
     return env
 
 
-def run_pub(*args, env=None, timeout=60):
-    return subprocess.run([str(PUB), *map(str, args)], capture_output=True, text=True,
-                          env=env if env is not None else _env(), timeout=timeout)
+def run_pub(*args, env=None, timeout=60, stdin=None, cwd=None):
+    return subprocess.run([str(PUB), *map(str, args)], input=stdin, capture_output=True, text=True,
+                          env=env if env is not None else _env(), timeout=timeout, cwd=cwd)
 
 
 @pytest.fixture(scope="module")
@@ -174,6 +175,61 @@ def test_bad_inputs_exit_2(tmp_path):
     for args in (["--rate", "0"], ["--count", "-1"], ["--replan", "--plan", bad], ["--bogus"]):
         r = run_pub(*([] if "--plan" in args else [SCENARIO]), *args, "--url", url)
         assert r.returncode == 2, (args, r.stderr)
+
+
+# Every option that takes a value (the synopsis of --help, checked below), and
+# whether its value is a file, URL or channel name (refused when it starts
+# with "-", phf-plan's rule) or a number (a bad value).
+VALUED = {"--plan": "name", "--url": "name", "--channel": "name", "--prefix": "name",
+          "--pose-channel": "name", "--rate": "number", "--count": "number", "--duration": "number",
+          "--dt": "number", "--seed": "number", "--plan-id": "number", "--budget": "number",
+          "--replans": "number"}
+
+
+def test_valued_options_are_those_of_help():
+    r = run_pub("--help")
+    assert r.returncode == 0
+    synopsis = r.stdout.split("\n\n")[0]
+    assert set(re.findall(r"(--[a-z-]+) [A-Z]", synopsis)) == set(VALUED)
+
+
+@pytest.mark.parametrize("opt,value", [(o, v) for o in sorted(VALUED) for v in ("-q", "--quiet", "-")
+                                       if (o, v) != ("--plan", "-")])    # stdin: the test below
+def test_option_is_not_taken_as_the_previous_options_value(plan, tmp_path, opt, value):
+    """`--channel -q` is a forgotten value: refused (exit 2, as --help
+    documents), the option named, nothing published.  An explicit file://
+    URL comes first and LCM_DEFAULT_URL is a file:// log too, so that even a
+    swallowed --url publishes nowhere but here.  For --plan a valid plan
+    file called -q (--quiet) is there, that the bug would publish."""
+    url = f"file://{tmp_path}/x.lcmlog?mode=w"
+    env = _env(LCM_DEFAULT_URL=f"file://{tmp_path}/env.lcmlog?mode=w")
+    src = [] if opt == "--plan" else [SCENARIO]
+    plan_text = plan[0].read_text()
+    for name in ("-q", "--quiet"):
+        (tmp_path / name).write_text(plan_text)
+    r = run_pub(*src, "--url", url, opt, value, env=env, cwd=tmp_path, stdin="")
+    if VALUED[opt] == "name":
+        expect = f'{opt}: "{value}" looks like an option'
+    else:
+        expect = f'{opt}: bad value "{value}"'
+    assert r.returncode == 2, r.stderr
+    assert expect in r.stderr and "see --help" in r.stderr, r.stderr
+    assert r.stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["--quiet", "-q"]    # no log written
+    assert all((tmp_path / n).read_text() == plan_text for n in ("-q", "--quiet"))
+
+
+def test_plan_file_from_stdin_or_named_with_a_dash(T, plan, tmp_path):
+    """What a value may still be: "--plan -" (stdin, as --help says), a file
+    whose name starts with "-" as ./-q, a negative --plan-id."""
+    path, doc = plan
+    (tmp_path / "-q").write_text(path.read_text())
+    for args, stdin in ((["--plan", "./-q"], None), (["--plan", "-"], path.read_text())):
+        log = tmp_path / "a.lcmlog"
+        r = run_pub(*args, "--url", f"file://{log}?mode=w", "--plan-id", "-5", "-q", cwd=tmp_path, stdin=stdin)
+        assert r.returncode == 0, (args, r.stderr)
+        check_against_plan(decode_log(T, log), doc, -5)
+        log.unlink()
 
 
 def test_file_log_field_by_field(T, plan, tmp_path):

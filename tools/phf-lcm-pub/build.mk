@@ -27,7 +27,8 @@ LCM_GEN_OBJS := $(LCM_TYPES:lcm/phf/%.lcm=$(LCM_GEN_DIR)/obj/phf_%.o)
 # (unused parameters, object/function pointer casts under -Wpedantic) off.
 LCM_GEN_CFLAGS := -std=c99 -O2 -g -Wall -Wno-unused-parameter -I$(LCM_GEN_DIR)
 LCM_PUB_BIN  := $(BUILD)/bin/phf-lcm-pub
-LCM_PUB_SRCS := tools/phf-lcm-pub/main.c tools/phf-lcm-pub/lcm_pub.c tools/phf-plan/scenario_json.c
+LCM_PUB_SRCS := tools/phf-lcm-pub/main.c tools/phf-lcm-pub/lcm_pub.c tools/phf-plan/scenario_json.c \
+                tools/phf-plan/cli_args.c
 LCM_PUB_HDRS := tools/phf-lcm-pub/lcm_pub.h tools/phf-plan/cli.h
 LCM_TOOL_FLAGS := $(TEST_FLAGS) -Wpedantic -Wdouble-promotion -Wstrict-prototypes \
                   -Itools/phf-lcm-pub -Itools/phf-plan -I$(LCM_GEN_DIR) $(LCM_CFLAGS) $(LCM_CJSON_CFLAGS)

@@ -34,7 +34,7 @@ static const char usage_text[] =
     "(phf.formation_path_t) on --channel (default PHF_FORMATION) and UAV i's\n"
     "own path (phf.uav_path_t, pages of at most 128 samples) on PREFIX<i>\n"
     "(default PHF_UAV_<i>).  SCENARIO.json (phf-scenario/1) is planned first;\n"
-    "--plan publishes a phf-plan/1 file as it is.\n"
+    "--plan publishes a phf-plan/1 file as it is (either \"-\": stdin).\n"
     "\n"
     "  --url URL             LCM URL (else $LCM_DEFAULT_URL; with neither: refused,\n"
     "                        never LCM's multicast default)\n"
@@ -51,6 +51,10 @@ static const char usage_text[] =
     "  --budget EVALS        fitness evaluations per stage of a replan (default 2000)\n"
     "  --replans N           with --replan: stop after N replans\n"
     "  -q, --quiet           print nothing but errors\n"
+    "\n"
+    "An option's value is the next argument.  Those of --plan, --url, --channel,\n"
+    "--prefix and --pose-channel may not start with \"-\" (--plan - is stdin; a\n"
+    "file whose name starts with \"-\": ./-name); --plan-id may be negative.\n"
     "\n"
     "Exit status: 0 published; 2 bad command line, scenario or plan; 3 LCM error.\n";
 
@@ -148,6 +152,16 @@ static int parse_args(int argc, char **argv, options *o)
             return input_error(msg);
         }
         val = argv[++i];
+        /* "--plan -q" is a forgotten value (phf-plan's rule): a file, URL or
+         * channel may not start with "-" ("--plan -" is stdin); the numbers
+         * refuse such a value below as a bad value (--plan-id -5 is one). */
+        if (!strcmp(a, "--plan") || !strcmp(a, "--url") || !strcmp(a, "--channel") || !strcmp(a, "--prefix")
+            || !strcmp(a, "--pose-channel")) {
+            cli_value kind = !strcmp(a, "--plan") ? CLI_VALUE_FILE : !strcmp(a, "--url") ? CLI_VALUE_URL
+                                                                                          : CLI_VALUE_CHANNEL;
+            if (cli_refuse_option_value(a, val, kind, msg, sizeof msg) != 0)
+                return input_error(msg);
+        }
         snprintf(msg, sizeof msg, "%s: bad value \"%s\" (see --help)", a, val);
         if (!strcmp(a, "--plan"))
             o->plan = val;

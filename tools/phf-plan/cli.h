@@ -1,6 +1,7 @@
 /*
  * cli.h -- internals of the phf-plan command-line tool (not part of the
- * library): the scenario reader, the plan and SVG writers.
+ * library): the scenario reader, the plan and SVG writers, the check of an
+ * option's value (the scenario reader and that check are phf-lcm-pub's too).
  *
  * Units as everywhere in libphf: km, m/s, rad, rad/s, 1/km, s.  World
  * frame x east, y north; formation frame x forward, y left.
@@ -73,5 +74,18 @@ void cli_violation_message(const phf_plan_result *r, char *buf, size_t cap);
 
 /* Writes the string as a JSON string literal (quotes and escapes). */
 void cli_json_string(FILE *f, const char *s);
+
+/* What an option's value names. */
+typedef enum cli_value {
+    CLI_VALUE_FILE,        /* a file: "-" alone is standard input or output */
+    CLI_VALUE_OPTIMIZER,   /* an optimiser's name */
+    CLI_VALUE_URL,         /* an LCM URL */
+    CLI_VALUE_CHANNEL      /* an LCM channel name or prefix */
+} cli_value;
+
+/* "-o -q" is a forgotten value, not a file named -q: a value val of option
+ * opt that starts with "-" (but "-" alone for a file) is refused.  0: val
+ * may be taken; -1 with "OPT: \"VAL\" looks like an option, ..." in msg. */
+int cli_refuse_option_value(const char *opt, const char *val, cli_value kind, char *msg, size_t cap);
 
 #endif /* PHF_CLI_H */

@@ -130,16 +130,10 @@ static int parse_args(int argc, char **argv, options *o)
         /* "-o -q" is a forgotten value, not a file named -q.  "-" alone is
          * standard output for -o and --svg; --seed and --dt refuse every
          * value that starts with "-" with their own message. */
-        if (takes && val[0] == '-' && (val[1] != '\0' || !strcmp(a, "--optimizer"))
-            && strcmp(a, "--seed") != 0 && strcmp(a, "--dt") != 0) {
-            if (!strcmp(a, "--optimizer"))
-                snprintf(msg, sizeof msg, "%s: \"%s\" looks like an option, not an optimiser name (see --help)",
-                         a, val);
-            else
-                snprintf(msg, sizeof msg, "%s: \"%s\" looks like an option, not a file name (for a file of "
-                         "that name write ./%s; see --help)", a, val, val);
+        if (takes && strcmp(a, "--seed") != 0 && strcmp(a, "--dt") != 0
+            && cli_refuse_option_value(a, val, strcmp(a, "--optimizer") ? CLI_VALUE_FILE : CLI_VALUE_OPTIMIZER,
+                                       msg, sizeof msg) != 0)
             return input_error(msg);
-        }
         if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
             o->output = val;
         } else if (!strcmp(a, "--svg")) {
