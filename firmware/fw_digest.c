@@ -495,8 +495,10 @@ static void probe_plan(fw_tally *t)
     info("replan: stack high-water mark", stack, " bytes");
     info("replan: timer ticks (x40 = Thumb-2 instructions under qemu -icount shift=0)", ticks, "");
 
+#if PHF_WITH_G2
     /* A curvature-continuous (G2, triarc legs with the G3 rate solve) plan,
-     * 10 generations to keep the emulated run short. */
+     * 10 generations to keep the emulated run short (a G1-only core,
+     * -DPHF_WITH_G2=0, refuses it: nothing to digest there). */
     paper_pose_0(&g_sc, &g_set);
     g_set.continuity = PHF_CONTINUITY_G2;
     g_set.opt.generations = 10;
@@ -504,6 +506,7 @@ static void probe_plan(fw_tally *t)
     expect(t, "phf_plan(paper-pose1, G2)", s, PHF_OK);
     digest_plan("plan_g2", s, &g_res2);
     info("plan G2: stack high-water mark", stack, " bytes");
+#endif
 }
 #endif
 
