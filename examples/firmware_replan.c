@@ -23,21 +23,22 @@
 #include "fw_io.h"            /* firmware/: fw_puts, fw_dec */
 
 /* ---- Static memory: the whole planner state, no heap ---------------------
- * About 283 KiB at the default capacities (`make size`: the workspace is
- * 226 KiB of it, each result 26.5 KiB); place it in the RAM you want (a
- * linker section attribute works here).  Stack: under 4 KiB (3 936 B
- * worst case, doc/FOOTPRINT.md). */
+ * About 290 KiB at the default capacities: the workspace (~229 KiB) and two
+ * results (~26.5 KiB each); `make size` prints the exact bytes for your
+ * capacities.  Place it in the RAM you want (a linker section attribute
+ * works here).  Stack: under 4 KiB (the worst case, measured by `make
+ * footprint`, is in doc/FOOTPRINT.md). */
 static phf_plan_workspace g_ws;
 static phf_plan_result g_result[2];     /* double buffer: one flown, one being computed */
 static phf_scenario g_mission;
 static phf_plan_settings g_settings;
 static phf_waypoint g_warm[PHF_MAX_WAYPOINTS];
 
-/* Fitness evaluations allowed per optimisation stage in flight.  One
- * evaluation costs about 33 k instructions on the Cortex-M7 and nearly all
- * of a replan is evaluations, so this bounds its time: 2 x 1500
- * evaluations ~ 0.1e9 instructions, 0.2-0.4 s at 480 MHz
- * (doc/FOOTPRINT.md). */
+/* Fitness evaluations allowed per optimisation stage in flight.  Nearly
+ * all of a replan is evaluations, so this bounds its time: one evaluation
+ * costs about 20 k Thumb-2 instructions, so 2 x 1500 evaluations are about
+ * 0.06e9 instructions, 0.13-0.26 s at 480 MHz (doc/FOOTPRINT.md, "Time",
+ * has the measured figures). */
 #define REPLAN_BUDGET 1500L
 
 /* ---- Telemetry (here: text on stdout / semihosting) ----------------------
