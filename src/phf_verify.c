@@ -67,22 +67,30 @@ static phf_real scale_of(const phf_bpoly *a, const phf_bpoly *b)
     return s;
 }
 
-/* Is sa*a + sb*b <= 0 on [0, 1]?  0 = yes, 1 = no (t set), -1 = undecided, <-1 status. */
-static int sign_question(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
-                         phf_real *t_bad, phf_status *st)
+/* Is sa*a + sb*b <= 0 on [0, 1], up to rel_slack of the coefficients'
+ * scale?  0 = yes, 1 = no (t set), -1 = undecided, <-1 status. */
+static int sign_question_slack(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
+                               phf_real rel_slack, phf_real *t_bad, phf_status *st)
 {
     phf_bpoly f;
     phf_bpoly_max_result r;
     phf_real slack;
     *st = phf_bpoly_lincomb(sa, a, sb, b, &f);
     if (*st != PHF_OK) return -2;
-    slack = REL_SLACK * (phf_fabs(sa) + phf_fabs(sb)) * scale_of(a, b);
+    slack = rel_slack * (phf_fabs(sa) + phf_fabs(sb)) * scale_of(a, b);
     *st = phf_bpoly_max(&f, slack, slack, MAX_PIECES, &r);
     if (*st != PHF_OK) return -2;
     *t_bad = r.t_attained;
     if (r.upper <= slack) return 0;
     if (r.attained > slack) return 1;
     return -1;
+}
+
+/* The verdicts' question: REL_SLACK. */
+static int sign_question(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
+                         phf_real *t_bad, phf_status *st)
+{
+    return sign_question_slack(sa, a, sb, b, REL_SLACK, t_bad, st);
 }
 
 static void set_broken(phf_check *out, phf_constraint which, phf_real t, int decided)
@@ -253,3 +261,143 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
     }
     return PHF_OK;
 }
+
+/* ---- Certified extremes ---------------------------------------------------- */
+
+/* Evaluations for the inner ends before the bisections start. */
+#define EXT_SAMPLES 32
+/* Sign questions one quantity's bisection may ask: bounded work. */
+#define EXT_MAX_QUESTIONS 128
+/* Absolute part of the tolerance (m/s, rad/s), for quantities that are ~0. */
+#define EXT_ABS_TOL PHF_R(1e-12)
+/* No slack on these proofs: REL_SLACK is relative to the largest
+ * coefficient, and where the parametric speed sigma is small (a segment
+ * with one fast end) that is far more than 1e-12 of the quantity there. */
+#define EXT_REL_SLACK PHF_R(0.0)
+/* An outer end no proof reached. */
+#define EXT_UNBOUNDED PHF_R(1e300)
+
+enum { EXT_SPEED_HI = 0, EXT_SPEED_LO = 1, EXT_TURN = 2 };
+
+/* The polynomials of the three questions: D and sigma^4 (speeds), the
+ * turn-rate lead and sigma^2 D (turn rate). */
+typedef struct ext_polys {
+    phf_bpoly d, s4, lead, s2d;
+} ext_polys;
+
+/* Is quantity `kind` within the limit lim on the whole segment (speed <= lim,
+ * speed >= lim, |turn rate| <= lim)?  The sign questions of phf_verify_uav. */
+static int ext_question(const ext_polys *p, int kind, phf_real v_f, phf_real lim, phf_real *t,
+                        phf_status *st)
+{
+    int r;
+    *st = PHF_OK;
+    if (kind == EXT_SPEED_HI)
+        return sign_question_slack(v_f * v_f, &p->d, -lim * lim, &p->s4, EXT_REL_SLACK, t, st);
+    if (kind == EXT_SPEED_LO)
+        return lim <= PHF_R(0.0) ? 0 : sign_question_slack(-v_f * v_f, &p->d, lim * lim, &p->s4, EXT_REL_SLACK, t, st);
+    {
+        phf_real c = PHF_R(1000.0) * lim / v_f;
+        r = sign_question_slack(PHF_R(1.0), &p->lead, -c, &p->s2d, EXT_REL_SLACK, t, st);
+        if (r != 0) return r;
+        return sign_question_slack(PHF_R(-1.0), &p->lead, -c, &p->s2d, EXT_REL_SLACK, t, st);
+    }
+}
+
+/* The quantity, signed so that its upper bound is sought: speed, -speed,
+ * |turn rate|. */
+static phf_status ext_value(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, int kind, phf_real t,
+                            phf_real *q)
+{
+    phf_real v, om;
+    phf_status st = eval_at(w, slot, v_f, t, NULL, &v, &om);
+    if (st != PHF_OK) return st;
+    *q = kind == EXT_SPEED_HI ? v : kind == EXT_SPEED_LO ? -v : phf_fabs(om);
+    return PHF_OK;
+}
+
+/* Bisection on the limit for one quantity q (signed as in ext_value):
+ * *att (attained, at *t_att) rises with every refutation's witness, *cert
+ * (proven q <= *cert) falls with every proof. */
+static phf_status ext_bisect(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, const ext_polys *p,
+                             int kind, phf_real rel_tol, phf_real *att, phf_real *t_att, phf_real *cert,
+                             int *converged, int *questions)
+{
+    phf_real sgn = kind == EXT_SPEED_LO ? PHF_R(-1.0) : PHF_R(1.0);
+    phf_real a = *att, b = EXT_UNBOUNDED, gap = PHF_R(0.5) * rel_tol * phf_fabs(*att) + EXT_ABS_TOL;
+    int have_b = 0, it;
+    phf_status st;
+    for (it = 0; it < EXT_MAX_QUESTIONS; ++it) {
+        phf_real lim, t = PHF_R(0.0), q;
+        int r;
+        if (have_b && b - *att <= rel_tol * phf_fabs(*att) + EXT_ABS_TOL) break;
+        lim = have_b ? PHF_R(0.5) * (a + b) : a + gap;
+        r = ext_question(p, kind, v_f, sgn * lim, &t, &st);
+        ++*questions;
+        if (r == -2) return st;
+        if (r == 0) {
+            b = lim;
+            have_b = 1;
+            continue;
+        }
+        /* Refuted (r = 1) or undecided (r = -1): no proof at lim, and the
+         * search's worst point is a value the UAV reaches. */
+        if ((st = ext_value(w, slot, v_f, kind, t, &q)) != PHF_OK) return st;
+        if (q > *att) { *att = q; *t_att = t; }
+        a = phf_max(lim, *att);
+        if (!have_b) gap *= PHF_R(2.0);
+    }
+    *cert = b;
+    if (!(have_b && b - *att <= rel_tol * phf_fabs(*att) + EXT_ABS_TOL)) *converged = 0;
+    return PHF_OK;
+}
+
+static NOINLINE phf_status ext_build(const phf_vec2 w[3], phf_vec2 slot, ext_polys *p)
+{
+    phf_check scratch;
+    phf_status st = speed_polys(w, slot, &scratch, &p->d, &p->s4);
+    if (st != PHF_OK) return st;
+    p->lead = p->d;
+    return turn_polys(w, slot, &p->lead, &p->s2d);
+}
+
+phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real rel_tol,
+                                  phf_uav_extrema *out)
+{
+    ext_polys p;
+    phf_real att[3], t_att[3], cert[3];
+    phf_status st;
+    int k, kind;
+    if (!w || !out) return PHF_E_NULL;
+    if (!w_is_valid(w) || !phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(rel_tol))
+        return PHF_E_NONFINITE;
+    if (!(v_f > PHF_R(0.0)) || !(rel_tol > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    for (kind = 0; kind < 3; ++kind) { att[kind] = -EXT_UNBOUNDED; t_att[kind] = PHF_R(0.0); }
+    for (k = 0; k <= EXT_SAMPLES; ++k) {
+        phf_real t = (phf_real)k / EXT_SAMPLES;
+        for (kind = 0; kind < 3; ++kind) {
+            phf_real q;
+            if ((st = ext_value(w, slot, v_f, kind, t, &q)) != PHF_OK) return st;
+            if (q > att[kind]) { att[kind] = q; t_att[kind] = t; }
+        }
+    }
+    if ((st = ext_build(w, slot, &p)) != PHF_OK) return st;
+    out->converged = 1;
+    out->questions = 0;
+    for (kind = 0; kind < 3; ++kind)
+        if ((st = ext_bisect(w, slot, v_f, &p, kind, rel_tol, &att[kind], &t_att[kind], &cert[kind],
+                             &out->converged, &out->questions)) != PHF_OK)
+            return st;
+    out->speed_hi = att[EXT_SPEED_HI];
+    out->speed_hi_cert = cert[EXT_SPEED_HI];
+    out->t_speed_hi = t_att[EXT_SPEED_HI];
+    out->speed_lo = -att[EXT_SPEED_LO];
+    out->speed_lo_cert = cert[EXT_SPEED_LO] >= EXT_UNBOUNDED ? PHF_R(0.0) : -cert[EXT_SPEED_LO];
+    out->t_speed_lo = t_att[EXT_SPEED_LO];
+    out->turn_rate = att[EXT_TURN];
+    out->turn_rate_cert = cert[EXT_TURN];
+    out->t_turn_rate = t_att[EXT_TURN];
+    return PHF_OK;
+}
+
+size_t phf_sizeof_uav_extrema(void) { return sizeof(phf_uav_extrema); }

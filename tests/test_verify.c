@@ -2,6 +2,8 @@
  * UAV positions themselves, computed in the test from r'(t) = w(t)^2. */
 #include "check_util.h"
 #include "phf/phf_verify.h"
+#include "phf/phf_plan.h"
+#include "paper_scenarios.h"
 
 typedef struct { double re, im; } cplx;
 static cplx cmul(cplx a, cplx b) { cplx r = { a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re }; return r; }
@@ -203,6 +205,131 @@ START_TEST(bad_inputs)
 }
 END_TEST
 
+/* ---- phf_verify_uav_extrema ----------------------------------------------- */
+
+#define EXT_TOL 1e-6
+#define DENSE 100000
+
+/* The extremes over DENSE + 1 evenly spaced evaluations. */
+static void dense_speed_turn(const phf_vec2 w[3], phf_vec2 slot, double vf, double *vmin, double *vmax,
+                             double *wmax)
+{
+    int k;
+    *vmin = INFINITY;
+    *vmax = 0.0;
+    *wmax = 0.0;
+    for (k = 0; k <= DENSE; ++k) {
+        phf_real speed, turn;
+        ck_assert_ok(phf_verify_eval(w, slot, vf, (double)k / DENSE, NULL, &speed, &turn));
+        *vmin = fmin(*vmin, speed);
+        *vmax = fmax(*vmax, speed);
+        *wmax = fmax(*wmax, fabs(turn));
+    }
+}
+
+/* The enclosure holds against the dense extremes (up to the proofs' 1e-12
+ * slack), the inner ends are attained where they say, and the outer ends
+ * are within the tolerance of the dense extremes. */
+static void check_extrema(const phf_vec2 w[3], phf_vec2 slot, double vf, const char *what, int i)
+{
+    phf_uav_extrema e;
+    phf_real speed, turn;
+    double vmin, vmax, wmax, eps = 1e-11;
+    ck_assert_ok(phf_verify_uav_extrema(w, slot, vf, EXT_TOL, &e));
+    dense_speed_turn(w, slot, vf, &vmin, &vmax, &wmax);
+    ck_assert_msg(e.converged, "%s %d: not converged (%d questions)", what, i, e.questions);
+    ck_assert(e.questions > 0 && e.questions <= 3 * 128);
+    /* enclosure: cert_lo <= every value <= cert_hi */
+    ck_assert_msg(e.speed_lo_cert <= vmin * (1 + eps) && vmax <= e.speed_hi_cert * (1 + eps) &&
+                  wmax <= e.turn_rate_cert * (1 + eps) + 1e-15,
+                  "%s %d: speed [%.17g, %.17g] |turn| %.17g not within [%.17g, %.17g], %.17g", what, i,
+                  vmin, vmax, wmax, e.speed_lo_cert, e.speed_hi_cert, e.turn_rate_cert);
+    ck_assert(e.speed_lo_cert <= e.speed_lo && e.speed_lo <= e.speed_hi && e.speed_hi <= e.speed_hi_cert &&
+              e.turn_rate <= e.turn_rate_cert);
+    /* inner ends: attained at their t */
+    ck_assert_ok(phf_verify_eval(w, slot, vf, e.t_speed_lo, NULL, &speed, NULL));
+    ck_assert(speed == e.speed_lo);
+    ck_assert_ok(phf_verify_eval(w, slot, vf, e.t_speed_hi, NULL, &speed, NULL));
+    ck_assert(speed == e.speed_hi);
+    ck_assert_ok(phf_verify_eval(w, slot, vf, e.t_turn_rate, NULL, NULL, &turn));
+    ck_assert(fabs(turn) == e.turn_rate);
+    /* outer ends within the tolerance of the dense extremes (which are
+     * within ~1e-9 of the true ones at 1e5 points) */
+    ck_assert_msg(vmin - e.speed_lo_cert <= 1.01 * EXT_TOL * vmin && e.speed_hi_cert - vmax <= 1.01 * EXT_TOL * vmax
+                  && e.turn_rate_cert - wmax <= 1.01 * EXT_TOL * wmax + 1e-12,
+                  "%s %d: outer ends %.17g %.17g %.17g too far from dense %.17g %.17g %.17g", what, i,
+                  e.speed_lo_cert, e.speed_hi_cert, e.turn_rate_cert, vmin, vmax, wmax);
+}
+
+START_TEST(extrema_enclose_dense_random_segments)
+{
+    phf_rng r;
+    phf_vec2 w[3];
+    int trial;
+    phf_rng_seed(&r, 33u, 0u);
+    for (trial = 0; trial < 20; ++trial) {
+        phf_vec2 slot = phf_v2(test_uniform(&r, -0.8, 0.8), test_uniform(&r, -0.8, 0.8));
+        random_w(&r, w);
+        check_extrema(w, slot, 100.0, "random", trial);
+    }
+    {   /* the fast S-bend with a UAV ahead, and a straight segment (turn rate 0) */
+        phf_vec2 s[3] = { { 1.0, 0.0 }, { 1.0, 0.6 }, { 1.0, -0.6 } };
+        phf_vec2 line[3] = { { 3.0, 0.0 }, { 3.0, 0.0 }, { 3.0, 0.0 } };
+        phf_uav_extrema e;
+        check_extrema(s, phf_v2(0.5, 0.0), 100.0, "s-bend", 0);
+        ck_assert_ok(phf_verify_uav_extrema(line, phf_v2(-0.3, 0.4), 100.0, EXT_TOL, &e));
+        ck_assert(e.converged && e.turn_rate == 0.0 && e.turn_rate_cert <= 1e-12);
+        ck_assert_close(e.speed_lo_cert, 100.0, 1e-4);
+        ck_assert_close(e.speed_hi_cert, 100.0, 1e-4);
+    }
+}
+END_TEST
+
+static phf_plan_workspace ext_ws;
+static phf_plan_result ext_res;
+
+/* Every segment, every slot of paper pose 1's plan (G1, then G2: three PH
+ * pieces per leg) and of pose 4's G2 plan, whose first leg has a piece
+ * with one slow end (|w| from 0.2 to 4.6): there the verdicts' relative
+ * slack (REL_SLACK of the largest coefficient) would pass a turn-rate
+ * bound 0.3 % below the true maximum. */
+static const struct { int pose, continuity, budget; } paper_cases[] = {
+    { 0, PHF_CONTINUITY_G1, 300 }, { 0, PHF_CONTINUITY_G2, 300 }, { 3, PHF_CONTINUITY_G2, 0 }
+};
+
+START_TEST(extrema_enclose_dense_paper_segments)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    int k, u, n = 0;
+    paper_pose_fill[paper_cases[_i].pose](&sc, &set);
+    set.continuity = paper_cases[_i].continuity;
+    set.max_evaluations = paper_cases[_i].budget;
+    ck_assert_ok(phf_plan(&sc, &set, &ext_ws, &ext_res));
+    ck_assert(ext_res.n_segments >= 2);
+    for (k = 0; k < ext_res.n_segments; ++k)
+        for (u = 0; u < sc.formation.n_slots; ++u, ++n)
+            check_extrema(ext_res.segment[k].w, sc.formation.slot[u], sc.formation.speed,
+                          paper_pose_names[paper_cases[_i].pose], n);
+}
+END_TEST
+
+START_TEST(extrema_bad_inputs)
+{
+    phf_vec2 w[3] = { { 1, 0 }, { 1, 0.1 }, { 1, 0 } }, slot = { 0, 0 };
+    phf_uav_extrema e;
+    ck_assert_status(phf_verify_uav_extrema(NULL, slot, 100.0, 1e-6, &e), PHF_E_NULL);
+    ck_assert_status(phf_verify_uav_extrema(w, slot, 100.0, 1e-6, NULL), PHF_E_NULL);
+    ck_assert_status(phf_verify_uav_extrema(w, slot, 0.0, 1e-6, &e), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_uav_extrema(w, slot, 100.0, 0.0, &e), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_uav_extrema(w, slot, 100.0, NAN, &e), PHF_E_NONFINITE);
+    w[0].x = w[1].x = w[2].x = 0.0;
+    w[1].y = 0.0;
+    ck_assert_status(phf_verify_uav_extrema(w, slot, 100.0, 1e-6, &e), PHF_E_DEGENERATE);
+    ck_assert_int_eq((int)phf_sizeof_uav_extrema(), (int)sizeof(phf_uav_extrema));
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("verify");
@@ -212,6 +339,10 @@ static Suite *make_suite(void)
     tcase_add_test(tc, certified_verdicts_are_sound_and_tight);
     tcase_add_test(tc, kappa_prime_term_is_checked);
     tcase_add_test(tc, bad_inputs);
+    tcase_add_test(tc, extrema_enclose_dense_random_segments);
+    tcase_add_loop_test(tc, extrema_enclose_dense_paper_segments, 0,
+                        (int)(sizeof paper_cases / sizeof paper_cases[0]));
+    tcase_add_test(tc, extrema_bad_inputs);
     suite_add_tcase(s, tc);
     return s;
 }

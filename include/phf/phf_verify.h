@@ -20,7 +20,11 @@
  * Certified up to the rounding of the polynomial coefficients: a constraint
  * met to within a relative 1e-12 of its own scale counts as met.  A case the
  * bounded search cannot decide is reported as a violation (never the other
- * way round).
+ * way round).  That scale is the polynomials' largest Bernstein coefficient:
+ * on a segment with one slow end (sigma small there) it can be far more than
+ * 1e-12 of the quantity itself -- a turn-rate bound 0.3 % below the true
+ * maximum passed on a piece of paper pose 4's G2 plan (tests/test_verify.c).
+ * phf_verify_uav_extrema asks its questions with no slack.
  */
 #ifndef PHF_VERIFY_H
 #define PHF_VERIFY_H
@@ -70,6 +74,46 @@ PHF_API phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v
  * rate rad/s.  Any output pointer may be NULL. */
 PHF_API phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real t,
                                    phf_real *kappa, phf_real *speed, phf_real *turn_rate) PHF_WARN_UNUSED;
+
+/* Certified extremes of one UAV's speed and |turn rate| over a segment
+ * (phf_verify_uav_extrema).  Each quantity is enclosed by an attained
+ * value (inner end: phf_verify_eval at the t given) and a certified bound
+ * (outer end: a phf_verify_uav-style proof, no sampling):
+ *     speed_lo_cert <= speed(t) <= speed_hi_cert     for every t in [0, 1],
+ *     |turn rate(t)| <= turn_rate_cert               for every t in [0, 1],
+ * and speed_lo, speed_hi, turn_rate are values the UAV actually reaches, so
+ *     speed_lo_cert <= min speed <= speed_lo,  speed_hi <= max speed <= speed_hi_cert,
+ *     turn_rate <= max |turn rate| <= turn_rate_cert.
+ * When converged is 1 each outer end is within rel_tol of its inner end
+ * (|outer - inner| <= rel_tol |inner| + 1e-12, the absolute part in m/s or
+ * rad/s, for quantities that are ~0): the true extreme is then known to
+ * that tolerance.  The proofs are those of phf_verify_uav without its
+ * slack (see above): certified up to the rounding of the polynomial
+ * coefficients.  Units: m/s and rad/s. */
+typedef struct phf_uav_extrema {
+    phf_real speed_lo_cert;   /* certified: speed >= this on the whole segment */
+    phf_real speed_lo;        /* attained at t_speed_lo */
+    phf_real speed_hi;        /* attained at t_speed_hi */
+    phf_real speed_hi_cert;   /* certified: speed <= this on the whole segment */
+    phf_real turn_rate;       /* attained: |turn rate| at t_turn_rate */
+    phf_real turn_rate_cert;  /* certified: |turn rate| <= this on the whole segment */
+    phf_real t_speed_lo, t_speed_hi, t_turn_rate;
+    int converged;            /* 1: all three outer ends within rel_tol of the inner ones */
+    int questions;            /* certified sign questions asked (bounded work) */
+} phf_uav_extrema;
+
+/* The extremes of the speed and |turn rate| of the UAV in slot (x, y) km
+ * along a segment (preimage w) flown by the centre at v_f m/s: 33 evenly
+ * spaced evaluations for the inner ends, then per quantity a certified
+ * bisection on the limit (at most 128 sign questions each) until the
+ * outer end is within rel_tol (> 0, e.g. 1e-6) of the inner one.  When the
+ * bound on the questions is hit first, converged is 0 and the ends still
+ * hold as stated (an outer end no proof reached is 1e300). */
+PHF_API phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
+                                          phf_real rel_tol, phf_uav_extrema *out) PHF_WARN_UNUSED;
+
+/* sizeof(phf_uav_extrema), for bindings that mirror it. */
+PHF_API size_t phf_sizeof_uav_extrema(void);
 
 #ifdef __cplusplus
 }

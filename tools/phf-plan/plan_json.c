@@ -214,6 +214,27 @@ static void write_joints(FILE *f, const phf_plan_result *r, int n_slots)
     fputs(n > 2 ? "\n  ],\n" : "],\n", f);
 }
 
+/* The certified bounds of UAV `slot` over the whole path (every segment,
+ * G2's three pieces per leg included): [0] <= speed <= [1] m/s and
+ * |turn rate| <= [2] rad/s (phf_verify_uav_extrema, PLAN_EXTREMA_TOL; the
+ * Python bindings use the same).  0, or -1 when there is no path or a
+ * segment cannot be bounded (the keys are then left out). */
+#define PLAN_EXTREMA_TOL 1e-6
+static int uav_bounds(const phf_plan_result *r, const phf_formation *fo, int slot, double b[3])
+{
+    int k;
+    if (r == NULL || r->n_segments < 1) return -1;
+    for (k = 0; k < r->n_segments; k++) {
+        phf_uav_extrema e;
+        if (phf_verify_uav_extrema(r->segment[k].w, fo->slot[slot], fo->speed, PLAN_EXTREMA_TOL, &e) != PHF_OK)
+            return -1;
+        if (k == 0 || e.speed_lo_cert < b[0]) b[0] = e.speed_lo_cert;
+        if (k == 0 || e.speed_hi_cert > b[1]) b[1] = e.speed_hi_cert;
+        if (k == 0 || e.turn_rate_cert > b[2]) b[2] = e.turn_rate_cert;
+    }
+    return 0;
+}
+
 static void write_uavs(FILE *f, const cli_output *o)
 {
     const phf_formation *fo = &o->in->sc.formation;
@@ -226,6 +247,15 @@ static void write_uavs(FILE *f, const cli_output *o)
         off[1] = fo->slot[i].y;
         fprintf(f, "%s    {\"slot\": %d, \"offset\": ", i ? ",\n" : "\n", i);
         nums(f, off, 2);
+        {
+            double b[3];
+            if (uav_bounds(o->r, fo, i, b) == 0) {   /* extra keys: certified bounds */
+                fputs(", \"speed_range\": ", f);
+                nums(f, b, 2);
+                fputs(", \"max_abs_turn_rate\": ", f);
+                num(f, b[2]);
+            }
+        }
         fputs(", \"samples\": [", f);
         if (o->tracks != NULL)
             for (k = 0; k < o->tracks[i].n; k++) {

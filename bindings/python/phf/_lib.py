@@ -368,6 +368,13 @@ class PlanResult(ctypes.Structure):
                 ("rate_steps", c_int)]
 
 
+# ---- phf_verify.h ------------------------------------------------------------------
+class UavExtrema(ctypes.Structure):
+    _fields_ = [("speed_lo_cert", real), ("speed_lo", real), ("speed_hi", real), ("speed_hi_cert", real),
+                ("turn_rate", real), ("turn_rate_cert", real), ("t_speed_lo", real), ("t_speed_hi", real),
+                ("t_turn_rate", real), ("converged", c_int), ("questions", c_int)]
+
+
 class UavSample(ctypes.Structure):
     _fields_ = [("t", real), ("x", real), ("y", real), ("heading", real), ("speed", real),
                 ("turn_rate", real), ("curvature", real)]
@@ -388,6 +395,7 @@ LAYOUTS = {
     "opt_settings": OptSettings, "optimizer": Optimizer, "opt_registry": OptRegistry,
     "opt_result": OptResult,
     "scenario": Scenario, "plan_settings": PlanSettings, "plan_result": PlanResult,
+    "uav_extrema": UavExtrema,
 }
 #: Structs another layout query must exist for before the module is usable:
 #: the planner needs the PH segment and scenario layouts too.
@@ -399,7 +407,7 @@ MODULES = {
     "waypoint_graph": ("candidates", "graph", "graph_path", "threat_map", "delaunay"),
     "ph": ("ph5", "ph5_point", "ph5_kmax"),
     "optim": ("opt_settings", "optimizer", "opt_registry"),
-    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation"),
+    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation", "uav_extrema"),
 }
 
 P = ctypes.POINTER
@@ -421,6 +429,7 @@ PROTOTYPES = {
     "phf_point_rect_distance": (c_int, [Vec2, P(Rect), P(real)]),
     "phf_point_area_slack": (c_int, [P(ThreatMap), Vec2, P(real)]),
     "phf_constraint_str": (ctypes.c_char_p, [c_int]),
+    "phf_verify_uav_extrema": (c_int, [P(Vec2), Vec2, real, real, P(UavExtrema)]),
     "phf_delaunay_build": (c_int, [P(Delaunay), P(Vec2), c_int]),
     "phf_delaunay_validate": (c_int, [P(Delaunay)]),
     "phf_floyd_warshall": (c_int, [c_int, P(real), P(Apsp)]),

@@ -46,8 +46,9 @@ def blocked_message(sc):
 
 
 def violation_message(r):
-    """The CLI's wording: "turn rate of UAV 1: 0.112 rad/s > limit 0.1 rad/s
-    (by 0.012 rad/s), segment 2 at t = 0.4300, near (45.2, 30.1) km"."""
+    """The CLI's wording (cli_violation_message): "turn rate of UAV 1:
+    magnitude 0.112 rad/s > limit 0.1 rad/s (by 0.012 rad/s), segment 2 at
+    t = 0.4300, near (45.2, 30.1) km"."""
     v = r.violation
     lower = v.which in (3, 5, 6)
     unit = _UNITS.get(v.which, "km")
@@ -56,8 +57,11 @@ def violation_message(r):
         msg += " of UAV %d" % v.slot
     if v.which == 5 and v.obstacle >= 0:
         msg += " from obstacles[%d]" % v.obstacle
-    msg += ": %.6g %s %s limit %.6g %s (by %.3g %s)" % (v.value, unit, "<" if lower else ">", v.limit, unit,
-                                                        v.limit - v.value if lower else v.value - v.limit, unit)
+    absolute = v.which in (1, 4)          # curvature and turn rate are limited in magnitude
+    value = abs(v.value) if absolute else v.value
+    msg += ": %s%.6g %s %s limit %.6g %s (by %.3g %s)" % ("magnitude " if absolute else "", value, unit,
+                                                          "<" if lower else ">", v.limit, unit,
+                                                          v.limit - value if lower else value - v.limit, unit)
     if v.segment >= 0:
         msg += ", segment %d at t = %.4f" % (v.segment, v.t)
     return msg + ", near (%.4g, %.4g) km" % (v.where.x, v.where.y)
@@ -83,6 +87,27 @@ def _samples(r, f, slot, dt):
     cb = L.SAMPLE_FN(on_sample)
     _call("phf_plan_sample_uav", _byref(r), _byref(f), slot, float(dt), cb, None)
     return rows
+
+
+#: relative tolerance of the certified per-UAV bounds (PLAN_EXTREMA_TOL of
+#: tools/phf-plan/plan_json.c: the two documents must be identical)
+EXTREMA_TOL = 1e-6
+
+
+def _uav_bounds(r, f, slot):
+    """Certified over every segment: (speed_min, speed_max, max |turn rate|),
+    or None when there is no path or a segment cannot be bounded (as the CLI)."""
+    if r is None or r.n_segments < 1:
+        return None
+    lo = hi = om = None
+    e = L.UavExtrema()
+    for k in range(r.n_segments):
+        if LIB.fn("phf_verify_uav_extrema")(r.segment[k].w, f.slot[slot], f.speed, EXTREMA_TOL, _byref(e)) != 0:
+            return None
+        lo = e.speed_lo_cert if lo is None else min(lo, e.speed_lo_cert)
+        hi = e.speed_hi_cert if hi is None else max(hi, e.speed_hi_cert)
+        om = e.turn_rate_cert if om is None else max(om, e.turn_rate_cert)
+    return lo, hi, om
 
 
 def _check_int(v, what, lo, hi):
@@ -243,7 +268,12 @@ def _plan_dict(spec, s, r, feasible, message, kmax, optimizer, dt):
     uavs = []
     for i in range(f.n_slots):
         samples = _samples(r, f, i, dt) if (r is not None and n_wp >= 2) else []
-        uavs.append({"slot": i, "offset": [f.slot[i].x, f.slot[i].y],
-                     "samples": [[_num(v) for v in row] for row in samples]})
+        u = {"slot": i, "offset": [f.slot[i].x, f.slot[i].y]}
+        bounds = _uav_bounds(r, f, i)
+        if bounds is not None:          # extra keys: certified over the whole path
+            u["speed_range"] = [_num(bounds[0]), _num(bounds[1])]
+            u["max_abs_turn_rate"] = _num(bounds[2])
+        u["samples"] = [[_num(v) for v in row] for row in samples]
+        uavs.append(u)
     out["uavs"] = uavs
     return out
