@@ -4,7 +4,9 @@
 
 /* Pieces one sign question may examine: bounded work per check. */
 #define MAX_PIECES 512
-/* A constraint met within this fraction of its own scale counts as met. */
+/* A limit is loosened by this fraction of itself, where it is tested (the
+ * rounding of the polynomial coefficients, ~1e-14 relative, stays well
+ * inside it). */
 #define REL_SLACK PHF_R(1e-12)
 
 const char *phf_constraint_str(phf_constraint c)
@@ -58,31 +60,25 @@ static NOINLINE phf_status build_polys(const phf_vec2 w[3], phf_bpoly *sigma, ph
     return sigma2 ? phf_bpoly_mul(sigma, sigma, sigma2) : PHF_OK;
 }
 
-static phf_real scale_of(const phf_bpoly *a, const phf_bpoly *b)
-{
-    phf_real s = PHF_R(0.0);
-    int i;
-    for (i = 0; i <= a->degree; ++i) s = phf_max(s, phf_fabs(a->c[i]));
-    for (i = 0; i <= b->degree; ++i) s = phf_max(s, phf_fabs(b->c[i]));
-    return s;
-}
-
-/* Is sa*a + sb*b <= 0 on [0, 1], up to rel_slack of the coefficients'
- * scale?  0 = yes, 1 = no (t set), -1 = undecided, <-1 status. */
+/* Is sa*a + sb*b <= 0 on [0, 1]?  sb*b is the limit's side (b >= 0 on
+ * [0, 1]: sigma^2, sigma^4 or sigma^2 D), loosened by rel_slack of itself,
+ * pointwise: sa*a + (sb - rel_slack |sb|) b <= 0.  The slack so scales
+ * with the limit where it is tested, also where sigma is small (a slow
+ * end), where a slack relative to the largest coefficient (the earlier
+ * rule) exceeded the quantity itself and passed turn rates 0.3 % over
+ * their limit.  0 = yes, 1 = no (t set), -1 = undecided, <-1 status. */
 static int sign_question_slack(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
                                phf_real rel_slack, phf_real *t_bad, phf_status *st)
 {
     phf_bpoly f;
     phf_bpoly_max_result r;
-    phf_real slack;
-    *st = phf_bpoly_lincomb(sa, a, sb, b, &f);
+    *st = phf_bpoly_lincomb(sa, a, sb - rel_slack * phf_fabs(sb), b, &f);
     if (*st != PHF_OK) return -2;
-    slack = rel_slack * (phf_fabs(sa) + phf_fabs(sb)) * scale_of(a, b);
-    *st = phf_bpoly_max(&f, slack, slack, MAX_PIECES, &r);
+    *st = phf_bpoly_max(&f, PHF_R(0.0), PHF_R(0.0), MAX_PIECES, &r);
     if (*st != PHF_OK) return -2;
     *t_bad = r.t_attained;
-    if (r.upper <= slack) return 0;
-    if (r.attained > slack) return 1;
+    if (r.upper <= PHF_R(0.0)) return 0;
+    if (r.attained > PHF_R(0.0)) return 1;
     return -1;
 }
 
@@ -270,9 +266,8 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
 #define EXT_MAX_QUESTIONS 128
 /* Absolute part of the tolerance (m/s, rad/s), for quantities that are ~0. */
 #define EXT_ABS_TOL PHF_R(1e-12)
-/* No slack on these proofs: REL_SLACK is relative to the largest
- * coefficient, and where the parametric speed sigma is small (a segment
- * with one fast end) that is far more than 1e-12 of the quantity there. */
+/* No slack on these proofs: the bounds are those of the exact questions
+ * (up to the coefficients' rounding). */
 #define EXT_REL_SLACK PHF_R(0.0)
 /* An outer end no proof reached. */
 #define EXT_UNBOUNDED PHF_R(1e300)

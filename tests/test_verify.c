@@ -297,20 +297,63 @@ static const struct { int pose, continuity, budget; } paper_cases[] = {
     { 0, PHF_CONTINUITY_G1, 300 }, { 0, PHF_CONTINUITY_G2, 300 }, { 3, PHF_CONTINUITY_G2, 0 }
 };
 
+/* Plans paper case i into ext_res (sc gets its scenario). */
+static void plan_paper_case(int i, phf_scenario *sc)
+{
+    phf_plan_settings set;
+    paper_pose_fill[paper_cases[i].pose](sc, &set);
+    set.continuity = paper_cases[i].continuity;
+    set.max_evaluations = paper_cases[i].budget;
+    ck_assert_ok(phf_plan(sc, &set, &ext_ws, &ext_res));
+}
+
 START_TEST(extrema_enclose_dense_paper_segments)
 {
     phf_scenario sc;
-    phf_plan_settings set;
     int k, u, n = 0;
-    paper_pose_fill[paper_cases[_i].pose](&sc, &set);
-    set.continuity = paper_cases[_i].continuity;
-    set.max_evaluations = paper_cases[_i].budget;
-    ck_assert_ok(phf_plan(&sc, &set, &ext_ws, &ext_res));
+    plan_paper_case(_i, &sc);
     ck_assert(ext_res.n_segments >= 2);
     for (k = 0; k < ext_res.n_segments; ++k)
         for (u = 0; u < sc.formation.n_slots; ++u, ++n)
             check_extrema(ext_res.segment[k].w, sc.formation.slot[u], sc.formation.speed,
                           paper_pose_names[paper_cases[_i].pose], n);
+}
+END_TEST
+
+/* The verdicts on the same paper segments: a limit just below a value the
+ * UAV attains (phf_verify_eval at the extremum's t, 1e-9 relative below)
+ * is refused, and one just above the certified bound (1e-6) is proven.
+ * With the slack relative to the largest coefficient (the earlier rule),
+ * a turn-rate limit 0.3 % below the attained maximum of pose 4's G2 piece
+ * passed. */
+START_TEST(verdicts_refuse_limits_below_attained_values)
+{
+    phf_scenario sc;
+    int k, u, n_tested = 0;
+    plan_paper_case(_i, &sc);
+    for (k = 0; k < ext_res.n_segments; ++k)
+        for (u = 0; u < sc.formation.n_slots; ++u) {
+            const phf_vec2 *w = ext_res.segment[k].w;
+            phf_vec2 sl = sc.formation.slot[u];
+            double v = sc.formation.speed, om;
+            phf_uav_extrema e;
+            phf_check ck;
+            ck_assert_ok(phf_verify_uav_extrema(w, sl, v, 1e-6, &e));
+            ck_assert_int_eq(e.converged, 1);
+            ck_assert_ok(phf_verify_eval(w, sl, v, e.t_turn_rate, NULL, NULL, &om));
+            ck_assert_double_eq(fabs(om), e.turn_rate);
+            ck_assert_ok(phf_verify_uav(w, sl, v, 0.0, 1e9, e.turn_rate * (1.0 - 1e-9), &ck));
+            ck_assert_msg(!ck.ok && ck.which == PHF_CONSTRAINT_TURN_RATE, "segment %d slot %d: turn rate", k, u);
+            ck_assert_ok(phf_verify_uav(w, sl, v, 0.0, e.speed_hi * (1.0 - 1e-9), 1e9, &ck));
+            ck_assert_msg(!ck.ok && ck.which == PHF_CONSTRAINT_SPEED_MAX, "segment %d slot %d: speed max", k, u);
+            ck_assert_ok(phf_verify_uav(w, sl, v, e.speed_lo * (1.0 + 1e-9), 1e9, 1e9, &ck));
+            ck_assert_msg(!ck.ok && ck.which == PHF_CONSTRAINT_SPEED_MIN, "segment %d slot %d: speed min", k, u);
+            ck_assert_ok(phf_verify_uav(w, sl, v, e.speed_lo_cert * (1.0 - 1e-6), e.speed_hi_cert * (1.0 + 1e-6),
+                                        e.turn_rate_cert * (1.0 + 1e-6), &ck));
+            ck_assert_msg(ck.ok, "segment %d slot %d: certified bounds not proven", k, u);
+            ++n_tested;
+        }
+    ck_assert_int_gt(n_tested, 5);
 }
 END_TEST
 
@@ -341,6 +384,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, bad_inputs);
     tcase_add_test(tc, extrema_enclose_dense_random_segments);
     tcase_add_loop_test(tc, extrema_enclose_dense_paper_segments, 0,
+                        (int)(sizeof paper_cases / sizeof paper_cases[0]));
+    tcase_add_loop_test(tc, verdicts_refuse_limits_below_attained_values, 0,
                         (int)(sizeof paper_cases / sizeof paper_cases[0]));
     tcase_add_test(tc, extrema_bad_inputs);
     suite_add_tcase(s, tc);

@@ -17,14 +17,16 @@
  * Each limit therefore is "a polynomial of degree <= 24 is <= 0 on [0, 1]",
  * which phf_bpoly_max decides with certified bounds -- no sampling.
  *
- * Certified up to the rounding of the polynomial coefficients: a constraint
- * met to within a relative 1e-12 of its own scale counts as met.  A case the
- * bounded search cannot decide is reported as a violation (never the other
- * way round).  That scale is the polynomials' largest Bernstein coefficient:
- * on a segment with one slow end (sigma small there) it can be far more than
- * 1e-12 of the quantity itself -- a turn-rate bound 0.3 % below the true
- * maximum passed on a piece of paper pose 4's G2 plan (tests/test_verify.c).
- * phf_verify_uav_extrema asks its questions with no slack.
+ * Certified up to the rounding of the polynomial coefficients: a limit is
+ * loosened by a relative 1e-12 of itself, pointwise (speed <= speed_max
+ * (1 + ~1e-12), turn rate <= turn_rate_max (1 + 1e-12), ... at every t),
+ * which holds the coefficients' rounding.  A case the bounded search
+ * cannot decide is reported as a violation (never the other way round).
+ * (The slack was once relative to the polynomials' largest coefficient,
+ * which on a segment with one slow end is far more than 1e-12 of the
+ * quantity there: a turn-rate limit 0.3 % below the true maximum passed on
+ * a piece of paper pose 4's G2 plan; tests/test_verify.c checks that
+ * case.)  phf_verify_uav_extrema asks its questions with no slack.
  */
 #ifndef PHF_VERIFY_H
 #define PHF_VERIFY_H
