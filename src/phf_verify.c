@@ -4,9 +4,9 @@
 
 /* Pieces one sign question may examine: bounded work per check. */
 #define MAX_PIECES 512
-/* A limit is loosened by this fraction of itself, where it is tested (the
- * rounding of the polynomial coefficients, ~1e-14 relative, stays well
- * inside it). */
+/* A limit is loosened by this fraction of itself, where it is tested (it
+ * holds the rounding of the polynomial coefficients except near an
+ * interior slow point: sign_question_slack). */
 #define REL_SLACK PHF_R(1e-12)
 
 const char *phf_constraint_str(phf_constraint c)
@@ -61,12 +61,17 @@ static NOINLINE phf_status build_polys(const phf_vec2 w[3], phf_bpoly *sigma, ph
 }
 
 /* Is sa*a + sb*b <= 0 on [0, 1]?  sb*b is the limit's side (b >= 0 on
- * [0, 1]: sigma^2, sigma^4 or sigma^2 D), loosened by rel_slack of itself,
- * pointwise: sa*a + (sb - rel_slack |sb|) b <= 0.  The slack so scales
- * with the limit where it is tested, also where sigma is small (a slow
- * end), where a slack relative to the largest coefficient (the earlier
- * rule) exceeded the quantity itself and passed turn rates 0.3 % over
- * their limit.  0 = yes, 1 = no (t set), -1 = undecided, <-1 status. */
+ * [0, 1] as an exact polynomial: sigma^2, sigma^4 or sigma^2 D; computed,
+ * it may dip below 0 by rounding near a zero), loosened by rel_slack of
+ * itself, pointwise: sa*a + (sb - rel_slack |sb|) b <= 0.  The slack so
+ * scales with the limit where it is tested, also where sigma is small (a
+ * slow end), where a slack relative to the largest coefficient (the
+ * earlier rule) exceeded the quantity itself and passed turn rates 0.3 %
+ * over their limit.  Not covered: near an interior slow point (sigma's
+ * coefficients of mixed signs, max/min sigma over ~40 inside the segment)
+ * the coefficients' rounding, ~1e-16 of the largest, can exceed 1e-12 of
+ * the limit there (phf_verify.h).  0 = yes, 1 = no (t set), -1 =
+ * undecided, <-1 status. */
 static int sign_question_slack(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
                                phf_real rel_slack, phf_real *t_bad, phf_status *st)
 {
@@ -234,7 +239,8 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
     if (check_one(v_f * v_f, &d, -speed_max * speed_max, &q, PHF_CONSTRAINT_SPEED_MAX, out, &st)) {
         if (st != PHF_OK) return st;
         out->limit = speed_max;
-    } else if (check_one(-v_f * v_f, &d, speed_min * speed_min, &q, PHF_CONSTRAINT_SPEED_MIN, out, &st)) {
+    } else if (speed_min > PHF_R(0.0) &&   /* speed >= 0 holds: no question (a computed sigma^4 may dip below 0) */
+               check_one(-v_f * v_f, &d, speed_min * speed_min, &q, PHF_CONSTRAINT_SPEED_MIN, out, &st)) {
         if (st != PHF_OK) return st;
         out->limit = speed_min;
     } else {

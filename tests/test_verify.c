@@ -357,6 +357,20 @@ START_TEST(verdicts_refuse_limits_below_attained_values)
 }
 END_TEST
 
+/* speed_min = 0 asks nothing (speed >= 0 always holds): on a segment where
+ * the UAV passes the centre of curvature (D has a double root, the
+ * computed sigma^4 may dip below 0 near it) it must not be the broken
+ * constraint. */
+START_TEST(zero_speed_min_is_never_broken)
+{
+    const phf_vec2 w[3] = { { 1.0, 0.0 }, { 0.0, 1.0 }, { -1.0, 0.0 } };
+    const phf_vec2 slot = { 0.0, 1.0 / 32.0 };
+    phf_check ck;
+    ck_assert_ok(phf_verify_uav(w, slot, 100.0, 0.0, 1e9, 1e9, &ck));
+    ck_assert_int_ne(ck.which, PHF_CONSTRAINT_SPEED_MIN);
+}
+END_TEST
+
 START_TEST(extrema_bad_inputs)
 {
     phf_vec2 w[3] = { { 1, 0 }, { 1, 0.1 }, { 1, 0 } }, slot = { 0, 0 };
@@ -387,6 +401,7 @@ static Suite *make_suite(void)
                         (int)(sizeof paper_cases / sizeof paper_cases[0]));
     tcase_add_loop_test(tc, verdicts_refuse_limits_below_attained_values, 0,
                         (int)(sizeof paper_cases / sizeof paper_cases[0]));
+    tcase_add_test(tc, zero_speed_min_is_never_broken);
     tcase_add_test(tc, extrema_bad_inputs);
     suite_add_tcase(s, tc);
     return s;

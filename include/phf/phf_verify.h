@@ -20,8 +20,15 @@
  * Certified up to the rounding of the polynomial coefficients: a limit is
  * loosened by a relative 1e-12 of itself, pointwise (speed <= speed_max
  * (1 + ~1e-12), turn rate <= turn_rate_max (1 + 1e-12), ... at every t),
- * which holds the coefficients' rounding.  A case the bounded search
- * cannot decide is reported as a violation (never the other way round).
+ * which holds the coefficients' rounding on segments whose parametric
+ * speed sigma has no interior slow point.  Known limit: where sigma dips
+ * inside the segment to under ~1/40 of its maximum (w passing near 0: a
+ * near-cusp, with turning far beyond any planner's kappa bound), the
+ * rounding, ~1e-16 of the largest coefficient, can exceed that slack
+ * there, and a limit up to ~1e-6 below an attained value has been seen to
+ * pass (a review's adversarial cases; a running error bound per
+ * coefficient would close it).  A case the bounded search cannot decide is
+ * reported as a violation (never the other way round).
  * (The slack was once relative to the polynomials' largest coefficient,
  * which on a segment with one slow end is far more than 1e-12 of the
  * quantity there: a turn-rate limit 0.3 % below the true maximum passed on
@@ -110,7 +117,9 @@ typedef struct phf_uav_extrema {
  * bisection on the limit (at most 128 sign questions each) until the
  * outer end is within rel_tol (> 0, e.g. 1e-6) of the inner one.  When the
  * bound on the questions is hit first, converged is 0 and the ends still
- * hold as stated (an outer end no proof reached is 1e300). */
+ * hold as stated (an upper end no proof reached is 1e300, speed_lo_cert
+ * 0).  Certified as the verdicts are, with no slack: the same known limit
+ * near an interior slow point of sigma applies. */
 PHF_API phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
                                           phf_real rel_tol, phf_uav_extrema *out) PHF_WARN_UNUSED;
 

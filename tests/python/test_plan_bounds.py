@@ -9,6 +9,7 @@ the joints, where the turn rate jumps and then changes fast, so even
 samples every 0.01 s undercount them by up to ~1.4 % (pose 4); a G2 piece
 with a sharp turn-rate peak is undercounted by ~6e-5 (pose 4, UAV 2).
 Those gaps are measured here and must stay positive (samples inside)."""
+import ctypes
 import json
 import os
 import subprocess
@@ -135,3 +136,22 @@ def test_no_bounds_without_a_path():
     p = phf.plan(blocked)
     assert p["status"] == "infeasible" and p["segments"] == []
     assert all("speed_range" not in u and "max_abs_turn_rate" not in u for u in p["uavs"])
+
+
+def test_no_bounds_where_a_segment_cannot_be_bounded():
+    """A line-abreast slot (x = 0) on a segment whose curvature crosses
+    1/|y|: D has a double root, the turn rate is unbounded there, so the
+    extrema do not converge (the upper end would be the 1e300 sentinel);
+    the plan then leaves the keys out rather than write that number."""
+    from types import SimpleNamespace
+    from phf import _lib as L
+    from phf import _plan
+    w = (L.Vec2 * 3)(L.Vec2(4.0, 0.0), L.Vec2(-3.2, 0.8), L.Vec2(4.0, 0.0))
+    f = SimpleNamespace(slot=[L.Vec2(0.0, -0.4)], speed=100.0)
+    e = L.UavExtrema()
+    assert phf.LIB.fn("phf_verify_uav_extrema")(w, f.slot[0], f.speed, _plan.EXTREMA_TOL, ctypes.byref(e)) == 0
+    assert e.converged == 0 and e.turn_rate_cert >= 1e300
+    r = SimpleNamespace(n_segments=1, segment=[SimpleNamespace(w=w)])
+    assert _plan._uav_bounds(r, f, 0) is None
+    f_ahead = SimpleNamespace(slot=[L.Vec2(0.5, 0.0)], speed=100.0)   # a bounded case, for contrast
+    assert _plan._uav_bounds(r, f_ahead, 0) is not None

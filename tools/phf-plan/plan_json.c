@@ -218,7 +218,8 @@ static void write_joints(FILE *f, const phf_plan_result *r, int n_slots)
  * G2's three pieces per leg included): [0] <= speed <= [1] m/s and
  * |turn rate| <= [2] rad/s (phf_verify_uav_extrema, PLAN_EXTREMA_TOL; the
  * Python bindings use the same).  0, or -1 when there is no path or a
- * segment cannot be bounded (the keys are then left out). */
+ * segment cannot be bounded within the tolerance (the keys are then left
+ * out). */
 #define PLAN_EXTREMA_TOL 1e-6
 static int uav_bounds(const phf_plan_result *r, const phf_formation *fo, int slot, double b[3])
 {
@@ -226,8 +227,9 @@ static int uav_bounds(const phf_plan_result *r, const phf_formation *fo, int slo
     if (r == NULL || r->n_segments < 1) return -1;
     for (k = 0; k < r->n_segments; k++) {
         phf_uav_extrema e;
-        if (phf_verify_uav_extrema(r->segment[k].w, fo->slot[slot], fo->speed, PLAN_EXTREMA_TOL, &e) != PHF_OK)
-            return -1;
+        if (phf_verify_uav_extrema(r->segment[k].w, fo->slot[slot], fo->speed, PLAN_EXTREMA_TOL, &e) != PHF_OK ||
+            !e.converged)
+            return -1;   /* not bounded within the tolerance (maybe not at all: 1e300) */
         if (k == 0 || e.speed_lo_cert < b[0]) b[0] = e.speed_lo_cert;
         if (k == 0 || e.speed_hi_cert > b[1]) b[1] = e.speed_hi_cert;
         if (k == 0 || e.turn_rate_cert > b[2]) b[2] = e.turn_rate_cert;

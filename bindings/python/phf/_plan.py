@@ -96,14 +96,16 @@ EXTREMA_TOL = 1e-6
 
 def _uav_bounds(r, f, slot):
     """Certified over every segment: (speed_min, speed_max, max |turn rate|),
-    or None when there is no path or a segment cannot be bounded (as the CLI)."""
+    or None when there is no path or a segment cannot be bounded within the
+    tolerance (as the CLI)."""
     if r is None or r.n_segments < 1:
         return None
     lo = hi = om = None
     e = L.UavExtrema()
     for k in range(r.n_segments):
-        if LIB.fn("phf_verify_uav_extrema")(r.segment[k].w, f.slot[slot], f.speed, EXTREMA_TOL, _byref(e)) != 0:
-            return None
+        if LIB.fn("phf_verify_uav_extrema")(r.segment[k].w, f.slot[slot], f.speed, EXTREMA_TOL, _byref(e)) != 0 \
+                or not e.converged:
+            return None         # not bounded within the tolerance (maybe not at all: 1e300)
         lo = e.speed_lo_cert if lo is None else min(lo, e.speed_lo_cert)
         hi = e.speed_hi_cert if hi is None else max(hi, e.speed_hi_cert)
         om = e.turn_rate_cert if om is None else max(om, e.turn_rate_cert)
