@@ -39,6 +39,27 @@ TOOL_BINS  := $(TOOL_SRCS:tests/tools/%.c=$(BUILD)/tests/tools/%)
 STATIC     := $(BUILD)/lib/libphf.a
 SHARED     := $(BUILD)/lib/libphf.so.$(VERSION)
 SONAME     := libphf.so.$(ABI)
+CONFIG_H   := $(BUILD)/include/phf/phf_config.h
+
+# ---- Flags stamps: every object depends on the flags it is compiled with.
+# $(BUILD)/flags/core holds the core's compile line (CC, CORE_FLAGS with OPT,
+# CPPFLAGS), $(BUILD)/flags/arm the Cortex-M7 one.  Each is rewritten only
+# when its text changes, so `make CPPFLAGS=-DPHF_MAX_OBSTACLES=128` after a
+# default build recompiles (and says why) and a second run compiles nothing.
+FLAGS_core  = $(CC) $(CORE_FLAGS) -fPIC $(CPPFLAGS)
+FLAGS_arm   = $(ARM_CC) $(CORE_FLAGS) $(ARM_FLAGS) $(CPPFLAGS)
+CORE_STAMP := $(BUILD)/flags/core
+ARM_STAMP  := $(BUILD)/flags/arm
+shell_quote = '$(subst ','\'',$(1))'
+
+$(CORE_STAMP) $(ARM_STAMP): FORCE
+	@mkdir -p $(@D); new=$(call shell_quote,$(FLAGS_$(@F))); old=$$(cat $@ 2>/dev/null || :); \
+	 if [ "$$old" != "$$new" ]; then \
+	   if [ -n "$$old" ]; then printf '%s\n' "$@: the flags changed, rebuilding" "  was: $$old" "  now: $$new"; fi; \
+	   printf '%s\n' "$$new" > $@; fi
+# (No .PHONY: a target without a file, prerequisites or recipe is always
+# remade, and make then sees the stamp's own time.)
+FORCE:
 
 # ---- Fragments: tools/<name>/build.mk, plugins/<name>/build.mk and
 # firmware/build.mk add binaries to TOOL_TARGETS (built by `make`) and test
@@ -63,7 +84,8 @@ help:
 	@echo "  make check-symbols   the core objects call no heap, stdio, clock or libm transcendentals;"
 	@echo "                       libphf.so exports phf_* only"
 	@echo "  make test-sanitize   the Check suites against an ASan/UBSan build of the core"
-	@echo "  make test-install    install into a scratch DESTDIR, build and run a pkg-config consumer"
+	@echo "  make test-install    install into a scratch DESTDIR, build and run a pkg-config consumer;"
+	@echo "                       the same after a CPPFLAGS change (rebuilt, installed headers follow)"
 	@echo "  make test-options    the core rebuilt per option (G1-only, larger capacities) and retested"
 	@echo "  make test-determinism  same digest with the core at -O0 and -O2"
 	@echo "  make cross-test      the digest on an emulated Cortex-M7 (QEMU mps2-an500) equals the host's"
@@ -78,14 +100,23 @@ help:
 	@echo "  make bench-optimizers  every optimiser, NLopt's too, at equal evaluations"
 	@echo "                       (doc/OPTIMIZERS-COMPARISON.md; BENCH_ARGS=\"plan 11 5100\"; needs libnlopt-dev)"
 	@echo "  make plots           paper Figs. 4-6 and per-UAV speed/turn rate as PNGs in $(BUILD)/plots"
-	@echo "  make install         install headers, libraries and phf.pc (PREFIX=$(PREFIX) DESTDIR=$(DESTDIR))"
+	@echo "  make install         install headers, libraries and phf.pc (PREFIX=$(PREFIX) DESTDIR=$(DESTDIR));"
+	@echo "                       with the build's CPPFLAGS again (other flags rebuild); its phf_config.h carries them"
 	@echo "  make clean           remove $(BUILD)/"
 	@echo "  make help            this list"
 	@echo "Variables: CC, OPT (default -O2), CPPFLAGS (-DPHF_MAX_...=N), PREFIX, DESTDIR"
+	@echo "  (objects are rebuilt when CC, OPT or CPPFLAGS change: $(BUILD)/flags/)"
 
-lib: $(STATIC) $(BUILD)/lib/libphf.so
+lib: $(STATIC) $(BUILD)/lib/libphf.so $(CONFIG_H)
 
-$(BUILD)/obj/%.o: src/%.c $(HDRS) $(wildcard src/*.h) | $(BUILD)/obj
+# phf_config.h with the values this build's CPPFLAGS give every option baked
+# in (a different -D in a consumer is an #error): the one `make install`
+# installs, so that the installed headers describe the installed library.
+$(CONFIG_H): include/phf/phf_config.h tools/phf_config_gen.sh $(CORE_STAMP)
+	@mkdir -p $(@D)
+	sh tools/phf_config_gen.sh include/phf/phf_config.h $(CC) $(CPPFLAGS) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/obj/%.o: src/%.c $(HDRS) $(wildcard src/*.h) $(CORE_STAMP) | $(BUILD)/obj
 	$(CC) $(CORE_FLAGS) -fPIC $(CPPFLAGS) -c $< -o $@
 
 $(STATIC): $(OBJS) | $(BUILD)/lib
@@ -114,14 +145,10 @@ $(BUILD)/tests/%: tests/%.c tests/check_util.h $(STATIC) $(BUILD)/gen/paper_scen
 test: test-c test-sanitize test-options check-symbols test-install test-determinism cross-test test-python
 
 # make install into a scratch DESTDIR, then a consumer built with the
-# installed phf.pc, against the shared and the static library.
+# installed phf.pc, against the shared and the static library; a build dir
+# rebuilt after a CPPFLAGS change, installed, its consumers (tests/install/).
 test-install: lib
-	@rm -rf $(BUILD)/install && $(MAKE) -s BUILD=$(BUILD) install PREFIX=/usr DESTDIR=$(abspath $(BUILD))/install >/dev/null
-	@d=$(abspath $(BUILD))/install; pc="env PKG_CONFIG_SYSROOT_DIR=$$d PKG_CONFIG_LIBDIR=$$d/usr/lib/pkgconfig pkg-config"; \
-	  $(CC) -std=c99 tests/install/use_phf.c $$($$pc --cflags phf) $$($$pc --libs phf) -lm -o $(BUILD)/install/use_phf_shared && \
-	  $(CC) -std=c99 tests/install/use_phf.c $$($$pc --cflags phf) $$d/usr/lib/libphf.a -lm -o $(BUILD)/install/use_phf_static && \
-	  LD_LIBRARY_PATH=$$d/usr/lib $(BUILD)/install/use_phf_shared && $(BUILD)/install/use_phf_static && \
-	  echo "install: 2 passed, 0 failed"
+	@sh tests/install/test_install.sh "$(MAKE)" $(BUILD) "$(CC)"
 
 # The core rebuilt per build option (phf_config.h), each with the suites
 # the option touches: a G1-only core (PHF_WITH_G2 0) and non-default
@@ -172,7 +199,7 @@ test-python: lib $(TOOL_BINS)
 	else echo "no Python tests yet"; fi
 
 # ---- Cortex-M7 cross build --------------------------------------------------
-$(BUILD)/arm/%.o: src/%.c $(HDRS) $(wildcard src/*.h) | $(BUILD)/arm
+$(BUILD)/arm/%.o: src/%.c $(HDRS) $(wildcard src/*.h) $(ARM_STAMP) | $(BUILD)/arm
 	$(ARM_CC) $(CORE_FLAGS) $(ARM_FLAGS) $(CPPFLAGS) -c $< -o $@
 
 $(BUILD)/arm/libphf.a: $(ARM_OBJS)
@@ -220,7 +247,8 @@ plots: lib
 # ---- Install ----------------------------------------------------------------
 install: lib
 	install -d $(DESTDIR)$(PREFIX)/include/phf $(DESTDIR)$(PREFIX)/lib/pkgconfig
-	install -m 644 $(HDRS) $(DESTDIR)$(PREFIX)/include/phf/
+	install -m 644 $(filter-out include/phf/phf_config.h,$(HDRS)) $(DESTDIR)$(PREFIX)/include/phf/
+	install -m 644 $(CONFIG_H) $(DESTDIR)$(PREFIX)/include/phf/phf_config.h
 	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/
 	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/
 	ln -sf libphf.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)

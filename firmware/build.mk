@@ -106,10 +106,10 @@ $(FW_DIR)/firmware_replan-host: examples/firmware_replan.c $(FW_HDRS) $(STATIC) 
 $(FW_DIR)/startup.o: firmware/startup.s | $(FW_DIR)
 	$(ARM_CC) $(FW_MCU) -c $< -o $@
 
-$(FW_DIR)/%.arm.o: firmware/%.c $(FW_HDRS) $(FW_GEN) | $(FW_DIR)
+$(FW_DIR)/%.arm.o: firmware/%.c $(FW_HDRS) $(FW_GEN) $(ARM_STAMP) | $(FW_DIR)
 	$(ARM_CC) $(FW_MCU) $(FW_CFLAGS) $(FW_PLAN_DEFS) -ffunction-sections -fdata-sections $(CPPFLAGS) -c $< -o $@
 
-$(FW_DIR)/firmware_replan.arm.o: examples/firmware_replan.c $(FW_HDRS) $(FW_GEN) | $(FW_DIR)
+$(FW_DIR)/firmware_replan.arm.o: examples/firmware_replan.c $(FW_HDRS) $(FW_GEN) $(ARM_STAMP) | $(FW_DIR)
 	$(ARM_CC) $(FW_MCU) $(FW_CFLAGS) -ffunction-sections -fdata-sections $(CPPFLAGS) -c $< -o $@
 
 $(FW_DIR)/%.elf: $(FW_DIR)/startup.o $(FW_DIR)/%.arm.o $(BUILD)/arm/libphf.a $(FW_LDSCRIPT)
@@ -119,10 +119,10 @@ $(FW_DIR)/%.elf: $(FW_DIR)/startup.o $(FW_DIR)/%.arm.o $(BUILD)/arm/libphf.a $(F
 
 # ---- Footprint --------------------------------------------------------------
 
-$(FW_DIR)/ci/%.o: src/%.c $(HDRS) | $(FW_DIR)/ci
+$(FW_DIR)/ci/%.o: src/%.c $(HDRS) $(ARM_STAMP) | $(FW_DIR)/ci
 	$(ARM_CC) $(CORE_FLAGS) $(ARM_FLAGS) -fcallgraph-info=su $(CPPFLAGS) -c $< -o $@
 
-$(FW_DIR)/os/%.o: src/%.c $(HDRS) | $(FW_DIR)/os
+$(FW_DIR)/os/%.o: src/%.c $(HDRS) $(ARM_STAMP) | $(FW_DIR)/os
 	$(ARM_CC) $(filter-out $(OPT),$(CORE_FLAGS)) -Os $(ARM_FLAGS) -fcallgraph-info=su $(CPPFLAGS) -c $< -o $@
 
 $(FW_DIR)/os/libphf.a: $(FW_OS_OBJS)

@@ -39,4 +39,42 @@
 #include "phf_optim.h"
 #include "phf_plan.h"
 
+/* Nonzero when the structs this translation unit sees have the sizes the
+ * linked library was compiled with: the same PHF_ABI_VERSION, and sizeof
+ * of every public struct whose size follows phf_config.h's capacities or
+ * precision equal to the library's phf_sizeof_*().  A program compiled
+ * with other capacities than the library (headers of another build, a
+ * stray -D) would otherwise hand it structs of the wrong size.  Call it
+ * once at start-up, before any other libphf call:
+ *
+ *     if (!PHF_LAYOUT_MATCHES()) {
+ *         fprintf(stderr, "libphf: built with other capacities than this program\n");
+ *         return EXIT_FAILURE;
+ *     }
+ *
+ * The headers `make install` installs carry the library's values (their
+ * phf_config.h is generated), so a consumer built against them matches by
+ * construction; the check is for the headers of a source tree or a copy.
+ * phf_get_capacities() says which values the library has. */
+#define PHF_LAYOUT_MATCHES() \
+    (phf_abi_version() == PHF_ABI_VERSION && \
+     phf_sizeof_formation() == sizeof(phf_formation) && \
+     phf_sizeof_threat_map() == sizeof(phf_threat_map) && \
+     phf_sizeof_ph5() == sizeof(phf_ph5) && \
+     phf_sizeof_uav_extrema() == sizeof(phf_uav_extrema) && \
+     phf_sizeof_delaunay() == sizeof(phf_delaunay) && \
+     phf_sizeof_apsp() == sizeof(phf_apsp) && \
+     phf_sizeof_sssp() == sizeof(phf_sssp) && \
+     phf_sizeof_candidates() == sizeof(phf_candidates) && \
+     phf_sizeof_graph() == sizeof(phf_graph) && \
+     phf_sizeof_graph_path() == sizeof(phf_graph_path) && \
+     phf_sizeof_opt_workspace() == sizeof(phf_opt_workspace) && \
+     phf_sizeof_opt_problem() == sizeof(phf_opt_problem) && \
+     phf_sizeof_opt_result() == sizeof(phf_opt_result) && \
+     phf_sizeof_opt_registry() == sizeof(phf_opt_registry) && \
+     phf_sizeof_scenario() == sizeof(phf_scenario) && \
+     phf_sizeof_plan_settings() == sizeof(phf_plan_settings) && \
+     phf_sizeof_plan_result() == sizeof(phf_plan_result) && \
+     phf_sizeof_plan_workspace() == sizeof(phf_plan_workspace))
+
 #endif /* PHF_H */

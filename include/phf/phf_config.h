@@ -8,9 +8,14 @@
  *     make CPPFLAGS='-DPHF_MAX_OBSTACLES=128 -DPHF_MAX_WAYPOINTS=24'
  *
  * The whole library (and whoever includes its headers) must be built with
- * the same values: phf_abi_version() and phf_sizeof_*() let a binding check
- * at load time that its idea of the layouts matches the library's.
- * `make size` prints the size of every workspace at the chosen values.
+ * the same values.  `make lib` writes this header with the values of its
+ * CPPFLAGS baked in to $(BUILD)/include/phf/phf_config.h, and `make install`
+ * installs that one: a program compiled against the installed headers needs
+ * no -D and gets an #error for a different one.  At run time
+ * PHF_LAYOUT_MATCHES() (phf.h) compares the program's sizeof of every public
+ * struct with the library's phf_sizeof_*() (and phf_abi_version(); a binding
+ * does the same at load time).  `make size` prints the size of every
+ * workspace at the chosen values.
  */
 #ifndef PHF_CONFIG_H
 #define PHF_CONFIG_H

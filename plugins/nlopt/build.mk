@@ -23,7 +23,7 @@ PLUGIN_TESTS += $(NLOPT_PLUGIN_TEST)
 # The Python bindings load the plugin from beside libphf.so.
 test-python: $(NLOPT_PLUGIN_SO)
 
-$(NLOPT_PLUGIN_OBJ): plugins/nlopt/phf_nlopt.c plugins/nlopt/phf_nlopt.h $(HDRS)
+$(NLOPT_PLUGIN_OBJ): plugins/nlopt/phf_nlopt.c plugins/nlopt/phf_nlopt.h $(HDRS) $(CORE_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CORE_FLAGS) -fPIC -Iplugins/nlopt $(NLOPT_CFLAGS) $(CPPFLAGS) -c $< -o $@
 
