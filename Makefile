@@ -63,10 +63,18 @@ FORCE:
 
 # ---- Fragments: tools/<name>/build.mk, plugins/<name>/build.mk and
 # firmware/build.mk add binaries to TOOL_TARGETS (built by `make`) and test
-# programs to PLUGIN_TESTS (run by `make test`).
+# programs to PLUGIN_TESTS (run by `make test`), and what `make install`
+# installs beside the core to INSTALL_LIBS (built libraries, into lib/),
+# INSTALL_HDRS (into include/phf/) and INSTALL_PCS (pkg-config templates,
+# into lib/pkgconfig/ without .in; @PREFIX@, @VERSION@ and PC_SUBST's
+# seds applied).
 .DEFAULT_GOAL := all
 TOOL_TARGETS :=
 PLUGIN_TESTS :=
+INSTALL_LIBS :=
+INSTALL_HDRS :=
+INSTALL_PCS  :=
+PC_SUBST     :=
 include $(wildcard tools/*/build.mk) $(wildcard plugins/*/build.mk) $(wildcard firmware/build.mk)
 
 .PHONY: all lib test test-c test-sanitize test-options test-install test-determinism test-python check-symbols cross size bench bench-optim bench-convergence bench-continuity plots install clean help
@@ -100,7 +108,8 @@ help:
 	@echo "  make bench-optimizers  every optimiser, NLopt's too, at equal evaluations"
 	@echo "                       (doc/OPTIMIZERS-COMPARISON.md; BENCH_ARGS=\"plan 11 5100\"; needs libnlopt-dev)"
 	@echo "  make plots           paper Figs. 4-6 and per-UAV speed/turn rate as PNGs in $(BUILD)/plots"
-	@echo "  make install         install headers, libraries and phf.pc (PREFIX=$(PREFIX) DESTDIR=$(DESTDIR));"
+	@echo "  make install         install headers, libraries and phf.pc, the NLopt plugin when built"
+	@echo "                       (PREFIX=$(PREFIX) DESTDIR=$(DESTDIR)),"
 	@echo "                       with the build's CPPFLAGS again (other flags rebuild); its phf_config.h carries them"
 	@echo "  make clean           remove $(BUILD)/"
 	@echo "  make help            this list"
@@ -148,7 +157,7 @@ test: test-c test-sanitize test-options check-symbols test-install test-determin
 # installed phf.pc, against the shared and the static library; a build dir
 # rebuilt after a CPPFLAGS change, installed, its consumers (tests/install/).
 test-install: lib
-	@sh tests/install/test_install.sh "$(MAKE)" $(BUILD) "$(CC)"
+	@sh tests/install/test_install.sh "$(MAKE)" $(BUILD) "$(CC)" "$(PYTHON)" "$(NLOPT_FOUND)"
 
 # The core rebuilt per build option (phf_config.h), each with the suites
 # the option touches: a G1-only core (PHF_WITH_G2 0) and non-default
@@ -245,16 +254,20 @@ plots: lib
 	  $(PYTHON) examples/plots.py $(BUILD)/plots
 
 # ---- Install ----------------------------------------------------------------
-install: lib
+# The core's headers (phf_config.h as generated for this build), libraries
+# and phf.pc; and the fragments' INSTALL_* (the NLopt plugin when NLopt is
+# there: libphf_nlopt.{a,so}, phf_nlopt.h, phf-nlopt.pc).
+install: lib $(INSTALL_LIBS)
 	install -d $(DESTDIR)$(PREFIX)/include/phf $(DESTDIR)$(PREFIX)/lib/pkgconfig
-	install -m 644 $(filter-out include/phf/phf_config.h,$(HDRS)) $(DESTDIR)$(PREFIX)/include/phf/
+	install -m 644 $(filter-out include/phf/phf_config.h,$(HDRS)) $(INSTALL_HDRS) $(DESTDIR)$(PREFIX)/include/phf/
 	install -m 644 $(CONFIG_H) $(DESTDIR)$(PREFIX)/include/phf/phf_config.h
-	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/
-	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 $(STATIC) $(filter %.a,$(INSTALL_LIBS)) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHARED) $(filter %.so,$(INSTALL_LIBS)) $(DESTDIR)$(PREFIX)/lib/
 	ln -sf libphf.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libphf.so
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' phf.pc.in \
-	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/phf.pc
+	for pc in phf.pc.in $(INSTALL_PCS); do \
+	  sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $(PC_SUBST) $$pc \
+	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/$$(basename $$pc .in) || exit 1; done
 
 clean:
 	rm -rf $(BUILD)

@@ -1,7 +1,7 @@
 # plugins/nlopt/build.mk -- the NLopt optimiser plugin (outside the core).
 # Builds $(BUILD)/lib/libphf_nlopt.{a,so} when pkg-config finds nlopt, its
-# Check suite (run by `make test`) and `make bench-optimizers`; otherwise
-# says so once and skips all three.
+# Check suite (run by `make test`) and `make bench-optimizers`, and `make
+# install` installs the plugin; otherwise says so once and skips them all.
 NLOPT_FOUND := $(shell pkg-config --exists nlopt 2>/dev/null && echo yes)
 
 .PHONY: bench-optimizers
@@ -19,6 +19,12 @@ NLOPT_BENCH   := $(BUILD)/bin/phf-bench-optimizers
 NLOPT_HAVE_PLAN := $(if $(wildcard include/phf/phf_plan.h),-DPHF_HAVE_PLAN,)
 
 TOOL_TARGETS += $(NLOPT_PLUGIN_A) $(NLOPT_PLUGIN_SO)
+# make install: the plugin beside libphf (the Python bindings load it from
+# there), its header as <phf/phf_nlopt.h>, and phf-nlopt.pc.
+INSTALL_LIBS += $(NLOPT_PLUGIN_A) $(NLOPT_PLUGIN_SO)
+INSTALL_HDRS += plugins/nlopt/phf_nlopt.h
+INSTALL_PCS  += plugins/nlopt/phf-nlopt.pc.in
+PC_SUBST     += -e 's|@NLOPT_LIBS@|$(NLOPT_LIBS)|'
 PLUGIN_TESTS += $(NLOPT_PLUGIN_TEST)
 # The Python bindings load the plugin from beside libphf.so.
 test-python: $(NLOPT_PLUGIN_SO)

@@ -2,7 +2,9 @@
  * phf_nlopt.h -- NLopt optimisers behind the libphf optimiser interface
  * (phf_optim.h).  A plugin, outside the allocation-free core: it links
  * against libnlopt, which allocates on the heap; build/lib/libphf_nlopt.a
- * and .so are only built when `pkg-config --exists nlopt`.
+ * and .so are only built when `pkg-config --exists nlopt`; `make install`
+ * then installs them beside libphf, this header as <phf/phf_nlopt.h> and
+ * phf-nlopt.pc (`pkg-config --cflags --libs phf-nlopt`).
  *
  * Entries (names as the registry and the CLI see them):
  *   "nlopt:GN_ISRES"      improved stochastic ranking evolution strategy

@@ -1,8 +1,11 @@
 #!/bin/sh
-# test_install.sh MAKE BUILD CC -- `make test-install`:
+# test_install.sh MAKE BUILD CC PYTHON NLOPT_FOUND -- `make test-install`:
 #  1. BUILD as built, installed into a scratch DESTDIR (prefix /usr): a
 #     consumer built with the installed phf.pc alone runs against the shared
-#     and the static library.
+#     and the static library; with NLopt (NLOPT_FOUND = yes) the plugin is
+#     installed, a consumer built with phf-nlopt.pc alone registers its
+#     optimisers, and the Python bindings on the installed libphf.so see
+#     them (skipped without numpy).
 #  2. Flags changes rebuild: a fresh build dir built at the default
 #     capacities, then again with CPPFLAGS=$CAPS, reports the new capacities
 #     and sizes (its phf_get_capacities(), phf_sizeof_*()); a third run with
@@ -11,9 +14,10 @@
 #     pkg-config consumer sees the library's layouts (PHF_LAYOUT_MATCHES()),
 #     a consumer compiled with the source tree's headers (the defaults) is
 #     caught by PHF_LAYOUT_MATCHES() at run time, one compiled against the
-#     installed headers with another -D fails to compile.
+#     installed headers with another -D fails to compile; the bindings on
+#     it size their mirrors at 128 obstacles.
 set -u
-make=$1; build=$2; cc=$3
+make=$1; build=$2; cc=$3; python=$4; nlopt=$5
 CAPS="-DPHF_MAX_OBSTACLES=128 -DPHF_MAX_SLOTS=12"
 root=$(pwd)
 b=$(cd "$build" && pwd)
@@ -46,6 +50,31 @@ consumers() {
     done
 }
 
+# plugin DESTDIR LABEL: the NLopt plugin installed and usable from C.
+plugin() {
+    d=$1; label=$2
+    for f in lib/libphf_nlopt.so lib/libphf_nlopt.a include/phf/phf_nlopt.h lib/pkgconfig/phf-nlopt.pc; do
+        [ -f "$d/usr/$f" ] || { fail "$label: $f not installed"; return; }
+    done
+    # shellcheck disable=SC2046
+    if $cc -std=c99 tests/install/use_phf_nlopt.c $(pc "$d" --cflags --libs phf-nlopt) -o "$d/use_phf_nlopt" >>"$log" 2>&1; then
+        out=$(LD_LIBRARY_PATH=$d/usr/lib "$d/use_phf_nlopt" 2>&1) && ok "$label: plugin installed, phf-nlopt.pc consumer: $out" \
+            || fail "$label: phf-nlopt.pc consumer: $out"
+    else fail "$label: phf-nlopt.pc consumer does not build (see $log)"; fi
+}
+
+# bindings DESTDIR LABEL EXPECT: the Python bindings on the installed
+# libphf.so print "PHF_MAX_OBSTACLES N plugin PATH optimizers NAMES..."; that
+# must contain EXPECT.
+bindings() {
+    d=$1; label=$2; expect=$3
+    if ! $python -c 'import numpy' 2>/dev/null; then echo "  SKIP $label: Python bindings (no numpy)"; return; fi
+    out=$(env -u PHF_NLOPT_LIBRARY -u PHF_CAPACITIES PHF_LIBRARY="$d/usr/lib/libphf.so" PYTHONPATH="$root/bindings/python" \
+          $python -c 'import phf, phf._lib as L; print("PHF_MAX_OBSTACLES", L.CAPACITIES["PHF_MAX_OBSTACLES"], "plugin", phf.PLUGIN_PATH, "optimizers", " ".join(phf.optimizers()))' 2>&1)
+    case "$out" in *"$expect"*) ok "$label: Python bindings on the installed libphf.so: $out" ;;
+                   *) fail "$label: Python bindings on the installed libphf.so do not see '$expect': $out" ;; esac
+}
+
 # probe BUILDDIR: what that build's libphf.a reports about itself.
 probe() {
     $cc -std=c99 -I"$root/include" tests/install/probe.c "$1/lib/libphf.a" -lm -o "$1/probe" >>"$log" 2>&1 && "$1/probe"
@@ -56,6 +85,14 @@ d=$b/install
 rm -rf "$d"
 if $make -s BUILD="$build" install PREFIX=/usr DESTDIR="$d" >>"$log" 2>&1; then
     consumers "$d" "default install" "in libphf"
+    if [ "$nlopt" = yes ]; then
+        plugin "$d" "default install"
+        bindings "$d" "default install" "plugin $d/usr/lib/libphf_nlopt.so optimizers mhpsga hpsga mhpsga-div hpsga-div nlopt:"
+    else
+        [ ! -e "$d/usr/lib/libphf_nlopt.so" ] && echo "  SKIP NLopt plugin: NLopt not found by pkg-config (apt-get install libnlopt-dev)" \
+            || fail "libphf_nlopt.so installed without NLopt"
+        bindings "$d" "default install" "plugin None optimizers mhpsga"
+    fi
 else fail "make install (see $log)"; fi
 
 echo "== 2. a build with CPPFLAGS changed after a default build ($CAPS)"
@@ -99,6 +136,7 @@ if $make -s BUILD="$c" CPPFLAGS="$CAPS" install PREFIX=/usr DESTDIR="$d" >>"$log
         case "$out" in *"built with PHF_MAX_OBSTACLES 128"*) ok "a consumer with -DPHF_MAX_OBSTACLES=64 gets the #error" ;;
                        *) fail "a consumer with -DPHF_MAX_OBSTACLES=64 fails for another reason: $out" ;; esac
     fi
+    bindings "$d" "install with $CAPS" "PHF_MAX_OBSTACLES 128 plugin"
 else fail "make install with CPPFLAGS='$CAPS' (see $log)"; fi
 
 echo "install: $passed passed, $failed failed"
