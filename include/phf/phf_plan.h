@@ -268,7 +268,15 @@ typedef struct phf_plan_scratch {
 } phf_plan_scratch;
 
 /* Caller-owned workspace: a firmware declares it static.  The graph and the
- * optimiser never run at the same time, so they share memory. */
+ * optimiser never run at the same time, so they share memory.
+ * RAM of a replanning firmware: sizeof(phf_plan_workspace) + 2 x
+ * sizeof(phf_plan_result) (double-buffered: phf_plan clears its result on
+ * entry) + sizeof(phf_scenario); at the default capacities on Cortex-M7
+ * 234 504 + 2 x 27 120 + 3 768 = 292 512 B = 285.7 KiB (`make size` for
+ * other capacities).  Stack: phf_plan needs at most 3 968 B (static
+ * call-graph bound at -O2 and -Os, target 4 KiB: `make footprint`,
+ * doc/FOOTPRINT.md), plus the frames of the caller's callbacks (progress,
+ * optimiser plugins). */
 typedef struct phf_plan_workspace {
     union {
         phf_graph graph;
