@@ -137,6 +137,9 @@ static phf_status check_pose(const phf_pose *p)
 
 /* ---- Progress and stop ------------------------------------------------------ */
 
+/* Every progress report, the optimiser's before each generation and
+ * run_stage's at the end of a stage: a nonzero answer stops the plan
+ * (x->stopped; a later stage keeps its heuristic particle). */
 static int on_generation(void *data, int generation, long evaluations, phf_real best)
 {
     phf_plan_scratch *x = (phf_plan_scratch *)data;
@@ -628,10 +631,9 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
         st = phf_opt_run(opt, pb, &x->set->opt, &ws->stage.opt, out);
         if (st != PHF_OK && st != PHF_E_STOPPED) return st;   /* stopped: best so far is in out */
     }
-    /* The optimiser reports before each generation; report the end too. */
-    if (x->set->progress && !x->stopped)
-        (void)x->set->progress(x->set->progress_data, stage, out->generations,
-                               x->evals_before + out->evaluations, out->fitness);
+    /* The optimiser reports before each generation; report the end too,
+     * through the same code (a stop asked there stops the plan). */
+    if (!x->stopped) (void)on_generation(x, out->generations, out->evaluations, out->fitness);
     res->n_conv[stage - 1] = out->generations;
     for (g = 0; g < out->generations && g < PHF_MAX_GENERATIONS; ++g) res->conv[stage - 1][g] = out->history[g];
     x->evals_before += out->evaluations;

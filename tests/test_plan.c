@@ -217,6 +217,75 @@ START_TEST(stop_callback_still_gives_a_path)
 }
 END_TEST
 
+/* A stop asked for by the last report of a stage (generation ==
+ * settings.opt.generations) is a stop like any other (phf_plan.h): asked
+ * at the end of stage 1, stage 2 does not run (no generation, no report,
+ * one evaluation: the heuristic particle kept, as after a stop inside
+ * stage 1) and the result says stopped; stage 1 itself ran to its end, so
+ * its waypoints and history are those of the plan run without a stop.
+ * Asked at the end of stage 2 there is nothing left to cut: the plan of
+ * the run without a stop, bit for bit, but for `stopped`. */
+typedef struct end_stop {
+    int stage, generations, calls[2];
+    long evals_at_stop;
+} end_stop;
+
+static int stop_at_stage_end(void *data, int stage, int generation, long evaluations, phf_real best)
+{
+    end_stop *e = (end_stop *)data;
+    (void)best;
+    ++e->calls[stage - 1];
+    if (stage == e->stage && generation == e->generations) { e->evals_at_stop = evaluations; return 1; }
+    return 0;
+}
+
+static phf_plan_result res3;
+
+START_TEST(stop_at_a_stage_end_stops_the_plan)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    end_stop e = { 1, 0, { 0, 0 }, -1 };
+    int i;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 10;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res2));      /* no stop */
+    ck_assert(!res2.stopped);
+    ck_assert_int_eq(res2.n_conv[1], 10);
+    e.generations = set.opt.generations;
+    set.progress = stop_at_stage_end;
+    set.progress_data = &e;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_eq(e.calls[0], 11);                  /* generations 0 .. 10 */
+    ck_assert(res.stopped);
+    ck_assert_int_eq(e.calls[1], 0);
+    ck_assert_int_eq(res.n_conv[1], 0);
+    ck_assert_int_eq(res.evaluations, e.evals_at_stop + 1);
+    ck_assert_int_eq(res.n_conv[0], res2.n_conv[0]);
+    ck_assert(memcmp(res.conv[0], res2.conv[0], sizeof res.conv[0]) == 0);
+    ck_assert_int_eq(res.n_waypoints, res2.n_waypoints);
+    for (i = 0; i < res.n_waypoints; ++i) {
+        ck_assert(!(res.waypoint[i].x < res2.waypoint[i].x) && !(res.waypoint[i].x > res2.waypoint[i].x));
+        ck_assert(!(res.waypoint[i].y < res2.waypoint[i].y) && !(res.waypoint[i].y > res2.waypoint[i].y));
+    }
+    ck_assert_int_eq(res.n_segments, res.n_waypoints - 1);
+    /* The same shape as a stop inside stage 1 (its last per-generation report). */
+    e.stage = 1; e.generations = set.opt.generations - 1; e.calls[0] = e.calls[1] = 0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res3));
+    ck_assert(res3.stopped);
+    ck_assert_int_eq(e.calls[1], 0);
+    ck_assert_int_eq(res3.n_conv[1], 0);
+    ck_assert_int_eq(res3.evaluations, e.evals_at_stop + 1);
+    /* At the end of stage 2: the unstopped plan, bit for bit, stopped set. */
+    e.stage = 2; e.generations = set.opt.generations; e.calls[0] = e.calls[1] = 0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res3));
+    ck_assert_int_eq(e.calls[1], 11);
+    ck_assert(res3.stopped);
+    res3.stopped = 0;
+    ck_assert(memcmp(&res3, &res2, sizeof res3) == 0);
+}
+END_TEST
+
 START_TEST(budget_is_honoured)
 {
     phf_scenario sc;
@@ -684,6 +753,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, same_seed_same_bits_different_seed_differs);
     tcase_add_test(tc, uniform_start_differs_and_still_plans_ok);
     tcase_add_test(tc, stop_callback_still_gives_a_path);
+    tcase_add_test(tc, stop_at_a_stage_end_stops_the_plan);
     tcase_add_test(tc, budget_is_honoured);
     tcase_add_test(tc, warm_start_replan_is_no_worse);
     tcase_add_test(tc, blocked_unreachable_and_bad_input);

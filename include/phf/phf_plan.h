@@ -69,7 +69,12 @@ typedef enum phf_continuity {
 /* Progress report: stage 1 or 2, generations completed so far (0: the
  * initial population has been evaluated; the last call of a stage reports
  * all its generations), evaluations of both stages, best fitness.
- * Return nonzero to stop (the best plan so far is still produced). */
+ * Return nonzero to stop, from any call, the last one of a stage included
+ * (the best plan so far is still produced, with result->stopped = 1): a
+ * stop in stage 1 (or at its end) runs no generation of stage 2, whose
+ * starting particle (the warm start when one is used, else the heuristic
+ * one of phf_plan_settings.uniform_start) is evaluated once and kept; a
+ * stop at the end of stage 2 changes nothing but result->stopped. */
 typedef int (*phf_plan_progress_fn)(void *data, int stage, int generation, long evaluations,
                                     phf_real best_fitness);
 
@@ -149,7 +154,7 @@ typedef struct phf_plan_violation {
 typedef struct phf_plan_result {
     int feasible;                 /* 1: every hard constraint certified ("ok") */
     phf_plan_violation violation; /* when !feasible */
-    int stopped;                  /* 1: a progress callback stopped the run early */
+    int stopped;                  /* 1: a progress callback asked to stop (phf_plan_progress_fn) */
     phf_real kappa_max;           /* the paper's Eq. 18 bound, 1/km */
     phf_real kappa_max_exact;     /* the unlinearised bound (information), 1/km */
     int n_graph;                  /* graph path, start first, goal last */
