@@ -711,22 +711,39 @@ static void fill_joints(const phf_formation *f, phf_plan_result *res)
     }
 }
 
+/* The shape of a caller's result, checked before anything reads it: a
+ * path (2 <= n_waypoints <= PHF_MAX_WAYPOINTS) of one segment per leg (G1)
+ * or PHF_G2_PIECES (G2), as finish_result writes it, so that every index
+ * below n_segments and n_waypoints is inside the arrays; every segment
+ * length finite (PHF_E_NONFINITE) and >= 0.  *pieces: segments per leg. */
+static phf_status check_result_shape(const phf_plan_result *r, int *pieces)
+{
+    int legs = r->n_waypoints - 1, k;
+    if (r->n_waypoints < 2 || r->n_waypoints > PHF_MAX_WAYPOINTS) return PHF_E_BAD_ARG;
+    if (r->n_segments == legs) *pieces = 1;
+    else if (r->n_segments == PHF_G2_PIECES * legs) *pieces = PHF_G2_PIECES;
+    else return PHF_E_BAD_ARG;
+    for (k = 0; k < r->n_segments; ++k)
+        if (!phf_isfinite(r->segment[k].length)) return PHF_E_NONFINITE;
+    for (k = 0; k < r->n_segments; ++k)
+        if (r->segment[k].length < PHF_R(0.0)) return PHF_E_BAD_ARG;
+    return PHF_OK;
+}
+
 phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out, int *is_waypoint)
 {
     int pieces;
+    phf_status st;
     if (!r || !out) return PHF_E_NULL;
-    if (r->n_waypoints < 2 || r->n_segments < 1 || r->n_segments % (r->n_waypoints - 1) != 0)
-        return PHF_E_BAD_ARG;
+    if ((st = check_result_shape(r, &pieces)) != PHF_OK) return st;
     if (k < 0 || k > r->n_segments) return PHF_E_BAD_ARG;
-    pieces = r->n_segments / (r->n_waypoints - 1);
     if (is_waypoint) *is_waypoint = (k % pieces == 0);
     if (k % pieces == 0) {
         *out = r->waypoint[k / pieces];
     } else {
         /* Inside a leg: the curve's own pose there, r'(0) = w0^2. */
         phf_ph5_point pt;
-        phf_status st = phf_ph5_eval(&r->segment[k], PHF_R(0.0), &pt);
-        if (st != PHF_OK) return st;
+        if ((st = phf_ph5_eval(&r->segment[k], PHF_R(0.0), &pt)) != PHF_OK) return st;
         out->x = pt.pos.x;
         out->y = pt.pos.y;
         out->heading = pt.heading;
@@ -943,15 +960,13 @@ phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
 {
     phf_real total = PHF_R(0.0), ds, km_per_s;
     long n_steps, i;
-    int k, seg = 0;
+    int k, seg = 0, pieces;
     phf_real seg_start = PHF_R(0.0);
+    phf_status st;
     if (!r || !f || !fn) return PHF_E_NULL;
     if (!phf_isfinite(dt)) return PHF_E_NONFINITE;
     if (!(dt > PHF_R(0.0)) || slot < 0 || slot >= f->n_slots) return PHF_E_BAD_ARG;
-    /* A result of one leg per segment (G1) or PHF_G2_PIECES per leg (G2). */
-    if (r->n_waypoints < 2 || r->n_waypoints > PHF_MAX_WAYPOINTS ||
-        (r->n_segments != r->n_waypoints - 1 && r->n_segments != PHF_G2_PIECES * (r->n_waypoints - 1)))
-        return PHF_E_BAD_ARG;
+    if ((st = check_result_shape(r, &pieces)) != PHF_OK) return st;
     if (!(f->speed > PHF_R(0.0))) return PHF_E_BAD_ARG;
     for (k = 0; k < r->n_segments; ++k) total += r->segment[k].length;
     km_per_s = f->speed / PHF_R(1000.0);
@@ -965,7 +980,6 @@ phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
         phf_uav_state us;
         phf_uav_sample out;
         phf_real local;
-        phf_status st;
         if (i == n_steps + 1 && !(total - (phf_real)n_steps * ds > PHF_R(1e-9) * total)) break;
         while (seg + 1 < r->n_segments && s > seg_start + r->segment[seg].length) {
             seg_start += r->segment[seg].length;

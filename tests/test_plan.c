@@ -422,6 +422,57 @@ START_TEST(uav_samples_cover_the_path_at_dt)
 }
 END_TEST
 
+/* phf_plan_junction and phf_plan_sample_uav read a caller's result: both
+ * check its shape alike (2 <= n_waypoints <= PHF_MAX_WAYPOINTS, one or
+ * PHF_G2_PIECES segments per leg, every segment length finite and >= 0)
+ * before indexing it, whatever the numbers. */
+START_TEST(junction_and_samples_check_the_result_shape)
+{
+    static const int bad[][2] = {   /* n_waypoints, n_segments */
+        { 0, 0 }, { 1, 0 }, { 2, 0 }, { -3, 4 }, { 2, 2 }, { 3, 4 }, { 3, 1 },
+        { 2, 100000 }, { PHF_MAX_WAYPOINTS + 1, PHF_MAX_WAYPOINTS }, { 40000, 39999 }
+    };
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_waypoint w;
+    long n = 0;
+    int i, isw;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 3;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_ok(phf_plan_junction(&res, res.n_segments, &w, &isw));
+    ck_assert(isw);
+    ck_assert_ok(phf_plan_sample_uav(&res, &sc.formation, 0, 10.0, count_samples, &n));
+    for (i = 0; i < (int)(sizeof bad / sizeof bad[0]); ++i) {
+        res2 = res;
+        res2.n_waypoints = bad[i][0];
+        res2.n_segments = bad[i][1];
+        ck_assert_status(phf_plan_junction(&res2, 1, &w, &isw), PHF_E_BAD_ARG);
+        ck_assert_status(phf_plan_junction(&res2, bad[i][1] / 2 + 1, &w, &isw), PHF_E_BAD_ARG);
+        ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_BAD_ARG);
+    }
+    /* The shapes of a G1 and a G2 result of two waypoints. */
+    res2 = res;
+    res2.n_waypoints = 2;
+    res2.n_segments = 1;
+    ck_assert_ok(phf_plan_junction(&res2, 1, &w, &isw));
+    ck_assert_ok(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n));
+    res2.n_segments = PHF_G2_PIECES;
+    res2.segment[1] = res2.segment[2] = res2.segment[0];
+    ck_assert_ok(phf_plan_junction(&res2, 1, &w, &isw));
+    ck_assert(!isw);
+    ck_assert_ok(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n));
+    /* A length that is not a number, or negative. */
+    res2 = res;
+    res2.segment[0].length = NAN;
+    ck_assert_status(phf_plan_junction(&res2, 0, &w, &isw), PHF_E_NONFINITE);
+    ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_NONFINITE);
+    res2.segment[0].length = -1.0;
+    ck_assert_status(phf_plan_junction(&res2, 0, &w, &isw), PHF_E_BAD_ARG);
+    ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_BAD_ARG);
+}
+END_TEST
+
 /* Stage 1's fitness against the public geometry and the documented room
  * to turn.  The planner screens the threats leg by leg and measures the
  * room to turn without trigonometry; an optimiser of the test's own probes
@@ -759,6 +810,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, blocked_unreachable_and_bad_input);
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
+    tcase_add_test(tc, junction_and_samples_check_the_result_shape);
     tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
     tcase_add_test(tc, stage2_reused_segments_give_the_fresh_fitness);
     tcase_add_test(tc, stage2_fitness_above_is_the_fitness_above_the_bar);

@@ -302,6 +302,14 @@ PHF_API phf_status phf_plan_settings_default(phf_plan_settings *s) PHF_WARN_UNUS
 PHF_API phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
                             phf_plan_workspace *ws, phf_plan_result *result) PHF_WARN_UNUSED;
 
+/* A result passed back in (phf_plan_sample_uav, phf_plan_junction) must
+ * have the shape phf_plan gives a path: 2 <= n_waypoints <=
+ * PHF_MAX_WAYPOINTS and n_segments = n_waypoints - 1 (G1) or PHF_G2_PIECES
+ * (n_waypoints - 1) (G2), else PHF_E_BAD_ARG (a result with no path, too);
+ * every segment length finite (PHF_E_NONFINITE) and >= 0 (PHF_E_BAD_ARG).
+ * The segments' other fields are trusted to be a phf_plan's (only the
+ * finiteness that phf_ph5.h's functions check is checked). */
+
 /* Per-UAV reference path: calls `fn` with samples of the UAV in `slot`
  * every dt seconds of centre time (t = s / V_f), the last one at the goal.
  * Stops early when fn returns nonzero. */
