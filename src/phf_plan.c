@@ -964,10 +964,10 @@ phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
     phf_real seg_start = PHF_R(0.0);
     phf_status st;
     if (!r || !f || !fn) return PHF_E_NULL;
+    if ((st = phf_formation_validate(f)) != PHF_OK) return st;   /* n_slots, speed > 0, ... */
     if (!phf_isfinite(dt)) return PHF_E_NONFINITE;
     if (!(dt > PHF_R(0.0)) || slot < 0 || slot >= f->n_slots) return PHF_E_BAD_ARG;
     if ((st = check_result_shape(r, &pieces)) != PHF_OK) return st;
-    if (!(f->speed > PHF_R(0.0))) return PHF_E_BAD_ARG;
     for (k = 0; k < r->n_segments; ++k) total += r->segment[k].length;
     km_per_s = f->speed / PHF_R(1000.0);
     ds = dt * km_per_s;

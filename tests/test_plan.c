@@ -473,6 +473,36 @@ START_TEST(junction_and_samples_check_the_result_shape)
 }
 END_TEST
 
+/* phf_plan_sample_uav validates the formation before it reads a slot:
+ * n_slots past the capacity (slot 900 of 1000 was read out of bounds), a
+ * slot outside the safety radius, a non-finite limit. */
+START_TEST(uav_samples_validate_the_formation)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_formation f;
+    long n = 0;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 3;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    f = sc.formation;
+    f.n_slots = 1000;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 900, 1.0, count_samples, &n), PHF_E_CAPACITY);
+    f = sc.formation;
+    f.n_slots = 0;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_BAD_ARG);
+    f = sc.formation;
+    f.slot[1].x = 10.0 * f.safety_radius;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_BAD_ARG);
+    f = sc.formation;
+    f.uav[2].turn_rate_max = NAN;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_NONFINITE);
+    ck_assert_status(phf_plan_sample_uav(&res, &sc.formation, sc.formation.n_slots, 1.0, count_samples, &n),
+                     PHF_E_BAD_ARG);
+    ck_assert_ok(phf_plan_sample_uav(&res, &sc.formation, sc.formation.n_slots - 1, 1.0, count_samples, &n));
+}
+END_TEST
+
 /* Stage 1's fitness against the public geometry and the documented room
  * to turn.  The planner screens the threats leg by leg and measures the
  * room to turn without trigonometry; an optimiser of the test's own probes
@@ -811,6 +841,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
     tcase_add_test(tc, junction_and_samples_check_the_result_shape);
+    tcase_add_test(tc, uav_samples_validate_the_formation);
     tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
     tcase_add_test(tc, stage2_reused_segments_give_the_fresh_fitness);
     tcase_add_test(tc, stage2_fitness_above_is_the_fitness_above_the_bar);

@@ -312,7 +312,10 @@ PHF_API phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *set
 
 /* Per-UAV reference path: calls `fn` with samples of the UAV in `slot`
  * every dt seconds of centre time (t = s / V_f), the last one at the goal.
- * Stops early when fn returns nonzero. */
+ * Stops early when fn returns nonzero.  `f` is validated first
+ * (phf_formation_validate's statuses), then dt > 0 and 0 <= slot <
+ * f->n_slots (PHF_E_BAD_ARG), then the result's shape (above);
+ * PHF_E_CAPACITY for more than 1e7 samples. */
 typedef struct phf_uav_sample {
     phf_real t;                   /* s */
     phf_real x, y;                /* km */
