@@ -5,8 +5,15 @@
 /* Depth at which an interval is no longer split (width 2^-40). */
 #define MAX_DEPTH 40
 
+/* A polynomial the void helpers may read: not NULL, degree in range. */
+static int readable(const phf_bpoly *p)
+{
+    return p && p->degree >= 0 && p->degree <= PHF_BPOLY_MAX_DEGREE;
+}
+
 void phf_bpoly_const(phf_bpoly *p, phf_real v)
 {
+    if (!p) return;
     p->degree = 0;
     p->c[0] = v;
 }
@@ -15,7 +22,9 @@ phf_real phf_bpoly_eval(const phf_bpoly *p, phf_real t)
 {
     phf_real b[PHF_BPOLY_MAX_DEGREE + 1];
     phf_real s = PHF_R(1.0) - t;
-    int n = p->degree, i, k;
+    int n, i, k;
+    if (!readable(p)) return (phf_real)NAN;
+    n = p->degree;
     memcpy(b, p->c, (size_t)(n + 1) * sizeof b[0]);
     for (k = 1; k <= n; ++k)
         for (i = 0; i <= n - k; ++i) b[i] = s * b[i] + t * b[i + 1];
@@ -93,8 +102,11 @@ phf_status phf_bpoly_lincomb(phf_real sa, const phf_bpoly *a, phf_real sb, const
 
 void phf_bpoly_deriv(const phf_bpoly *p, phf_bpoly *out)
 {
-    int n = p->degree, i;
+    int n, i;
     phf_bpoly r;
+    if (!out) return;
+    if (!readable(p)) { out->degree = -1; return; }
+    n = p->degree;
     if (n == 0) { phf_bpoly_const(out, PHF_R(0.0)); return; }
     r.degree = n - 1;
     for (i = 0; i < n; ++i) r.c[i] = (phf_real)n * (p->c[i + 1] - p->c[i]);
@@ -118,7 +130,11 @@ static void split_keep(phf_real *b, int n, phf_real t, int keep_left)
 
 void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly *out)
 {
-    phf_bpoly r = *p;
+    phf_bpoly r;
+    if (!out) return;
+    /* NaN fails every comparison, so it is refused with the rest. */
+    if (!readable(p) || !(t0 >= PHF_R(0.0) && t0 <= t1 && t1 <= PHF_R(1.0))) { out->degree = -1; return; }
+    r = *p;
     if (t1 < PHF_R(1.0)) split_keep(r.c, r.degree, t1, 1);
     if (t0 > PHF_R(0.0) && t1 > PHF_R(0.0)) split_keep(r.c, r.degree, t0 / t1, 0);
     *out = r;
@@ -146,9 +162,10 @@ phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold, i
     phf_real attained, t_att, set_aside;   /* set_aside: bound of pieces not split further */
     if (!p || !out) return PHF_E_NULL;
     if (p->degree < 0 || p->degree > PHF_BPOLY_MAX_DEGREE || max_pieces < 1) return PHF_E_BAD_ARG;
-    if (!(tol >= PHF_R(0.0)) || !phf_isfinite(tol)) return PHF_E_BAD_ARG;
+    if (!phf_isfinite(tol)) return PHF_E_NONFINITE;
     for (i = 0; i <= p->degree; ++i)
         if (!phf_isfinite(p->c[i])) return PHF_E_NONFINITE;
+    if (!(tol >= PHF_R(0.0))) return PHF_E_BAD_ARG;
     use_threshold = phf_isfinite(threshold);
 
     /* The end coefficients are the values at t = 0 and t = 1. */

@@ -1,5 +1,6 @@
 /* test_bernstein.c -- Bernstein polynomials against power-basis truth. */
 #include "check_util.h"
+#include <limits.h>
 #include "phf/phf_bernstein.h"
 
 /* A random polynomial given by its power-basis coefficients, converted to
@@ -107,6 +108,83 @@ START_TEST(capacity_and_bad_arguments)
 }
 END_TEST
 
+/* The void helpers are safe for any input (phf_bernstein.h): a degree
+ * outside 0 .. PHF_BPOLY_MAX_DEGREE (a corrupt or mistyped struct: 40 used
+ * to overrun eval's stack copy), a NULL pointer, or restrict's interval
+ * outside 0 <= t0 <= t1 <= 1 give eval NaN and the others an output of
+ * degree -1, which every function refuses in turn; nothing is read past
+ * c[PHF_BPOLY_MAX_DEGREE].  phf_bpoly_max: a non-finite tol is
+ * PHF_E_NONFINITE, as NaN and Inf inputs are everywhere else. */
+START_TEST(helpers_are_safe_for_any_degree)
+{
+    static const int bad[] = { PHF_BPOLY_MAX_DEGREE + 1, 40, 1000000, -1, -40, INT_MIN, INT_MAX };
+    static const double tr[][2] = { { -0.1, 0.5 }, { 0.5, 1.1 }, { 0.7, 0.3 }, { NAN, 0.5 }, { 0.0, NAN },
+                                    { -INFINITY, 1.0 } };
+    phf_bpoly p, q;
+    phf_bpoly_max_result res;
+    int i, k;
+    memset(&p, 0, sizeof p);
+    for (k = 0; k <= PHF_BPOLY_MAX_DEGREE; ++k) p.c[k] = 1.0 + k;
+    for (i = 0; i < (int)(sizeof bad / sizeof bad[0]); ++i) {
+        p.degree = bad[i];
+        ck_assert(isnan(phf_bpoly_eval(&p, 0.5)));
+        q.degree = 3;
+        phf_bpoly_deriv(&p, &q);
+        ck_assert_int_eq(q.degree, -1);
+        ck_assert(isnan(phf_bpoly_eval(&q, 0.5)));
+        q.degree = 3;
+        phf_bpoly_restrict(&p, 0.25, 0.75, &q);
+        ck_assert_int_eq(q.degree, -1);
+        ck_assert_status(phf_bpoly_max(&q, 0.0, 0.0, 10, &res), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bpoly_lincomb(1.0, &q, 1.0, &q, &p), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bpoly_mul(&q, &q, &p), PHF_E_BAD_ARG);
+        ck_assert_status(phf_bpoly_elevate(&q, 3, &p), PHF_E_BAD_ARG);
+        p.degree = bad[i];
+    }
+    /* NULL: eval NaN, the others write nothing (or degree -1 where out is given). */
+    ck_assert(isnan(phf_bpoly_eval(NULL, 0.5)));
+    phf_bpoly_const(NULL, 1.0);
+    phf_bpoly_deriv(NULL, NULL);
+    phf_bpoly_restrict(NULL, 0.0, 1.0, NULL);
+    q.degree = 3;
+    phf_bpoly_deriv(NULL, &q);
+    ck_assert_int_eq(q.degree, -1);
+    q.degree = 3;
+    phf_bpoly_restrict(NULL, 0.0, 1.0, &q);
+    ck_assert_int_eq(q.degree, -1);
+    p.degree = 4;
+    phf_bpoly_deriv(&p, NULL);
+    phf_bpoly_restrict(&p, 0.0, 1.0, NULL);
+    /* restrict: an interval outside 0 <= t0 <= t1 <= 1 (or NaN) is refused;
+     * the whole of it and a single point are not. */
+    for (i = 0; i < (int)(sizeof tr / sizeof tr[0]); ++i) {
+        q.degree = 3;
+        phf_bpoly_restrict(&p, tr[i][0], tr[i][1], &q);
+        ck_assert_int_eq(q.degree, -1);
+    }
+    phf_bpoly_restrict(&p, 0.0, 1.0, &q);
+    ck_assert_int_eq(q.degree, 4);
+    for (k = 0; k <= 4; ++k) ck_assert(!(q.c[k] < p.c[k]) && !(q.c[k] > p.c[k]));
+    phf_bpoly_restrict(&p, 0.3, 0.3, &q);
+    ck_assert_int_eq(q.degree, 4);
+    for (k = 0; k <= 4; ++k) ck_assert_close(q.c[k], phf_bpoly_eval(&p, 0.3), 1e-14);
+    /* The largest degree still works; the constant is degree 0. */
+    p.degree = PHF_BPOLY_MAX_DEGREE;
+    ck_assert(phf_isfinite(phf_bpoly_eval(&p, 0.5)));
+    phf_bpoly_deriv(&p, &q);
+    ck_assert_int_eq(q.degree, PHF_BPOLY_MAX_DEGREE - 1);
+    phf_bpoly_const(&q, 2.5);
+    ck_assert_int_eq(q.degree, 0);
+    ck_assert_close(phf_bpoly_eval(&q, 0.3), 2.5, 0.0);
+    /* A non-finite tol is PHF_E_NONFINITE; a negative one PHF_E_BAD_ARG. */
+    p.degree = 4;
+    ck_assert_status(phf_bpoly_max(&p, NAN, INFINITY, 100, &res), PHF_E_NONFINITE);
+    ck_assert_status(phf_bpoly_max(&p, INFINITY, INFINITY, 100, &res), PHF_E_NONFINITE);
+    ck_assert_status(phf_bpoly_max(&p, -1e-9, INFINITY, 100, &res), PHF_E_BAD_ARG);
+    ck_assert_ok(phf_bpoly_max(&p, 1e-9, NAN, 100, &res));   /* a NaN threshold: none */
+}
+END_TEST
+
 START_TEST(certified_max_brackets_the_dense_maximum)
 {
     phf_rng r;
@@ -198,6 +276,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, eval_matches_power_basis);
     tcase_add_test(tc, mul_lincomb_elevate_deriv_restrict_are_exact_operations);
     tcase_add_test(tc, capacity_and_bad_arguments);
+    tcase_add_test(tc, helpers_are_safe_for_any_degree);
     tcase_add_test(tc, certified_max_brackets_the_dense_maximum);
     tcase_add_test(tc, narrow_peak_between_samples_is_not_missed);
     tcase_add_test(tc, threshold_answers_early_and_stays_certified);

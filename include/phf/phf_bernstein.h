@@ -32,10 +32,20 @@ typedef struct phf_bpoly {
     phf_real c[PHF_BPOLY_MAX_DEGREE + 1];
 } phf_bpoly;
 
-/* The constant polynomial v (degree 0). */
+/* The four helpers below return no status (they sit in inner loops, and
+ * phf_verify builds its polynomials with them), but are safe for any
+ * input: a NULL polynomial or a degree outside 0 .. PHF_BPOLY_MAX_DEGREE
+ * (a corrupt struct) makes phf_bpoly_eval return NaN and phf_bpoly_deriv
+ * and phf_bpoly_restrict write an output of degree -1 (which every
+ * function here refuses in turn: NaN, degree -1, PHF_E_BAD_ARG); a NULL
+ * output is left alone.  Coefficients are not checked for finiteness
+ * (they propagate; phf_bpoly_max refuses them). */
+
+/* The constant polynomial v (degree 0); nothing when p is NULL. */
 PHF_API void phf_bpoly_const(phf_bpoly *p, phf_real v);
 
-/* p(t) by de Casteljau; t outside [0, 1] extrapolates. */
+/* p(t) by de Casteljau; t outside [0, 1] extrapolates.  NaN for a NULL p or
+ * a degree out of range. */
 PHF_API phf_real phf_bpoly_eval(const phf_bpoly *p, phf_real t);
 
 /* out = a * b (degrees add). PHF_E_CAPACITY past PHF_BPOLY_MAX_DEGREE. */
@@ -48,10 +58,13 @@ PHF_API phf_status phf_bpoly_lincomb(phf_real sa, const phf_bpoly *a, phf_real s
 /* out = the same polynomial written with a higher degree. */
 PHF_API phf_status phf_bpoly_elevate(const phf_bpoly *a, int degree, phf_bpoly *out) PHF_WARN_UNUSED;
 
-/* out = dp/dt (degree - 1; the derivative of a constant is 0 of degree 0). */
+/* out = dp/dt (degree - 1; the derivative of a constant is 0 of degree 0);
+ * degree -1 for a NULL p or a degree out of range. */
 PHF_API void phf_bpoly_deriv(const phf_bpoly *p, phf_bpoly *out);
 
-/* out = p restricted to [t0, t1], reparametrised to [0, 1]. */
+/* out = p restricted to [t0, t1], reparametrised to [0, 1], for
+ * 0 <= t0 <= t1 <= 1 (t0 = t1: the constant p(t0)); degree -1 for any
+ * other interval (NaN included), a NULL p or a degree out of range. */
 PHF_API void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly *out);
 
 /* Result of phf_bpoly_max. */
@@ -68,7 +81,10 @@ typedef struct phf_bpoly_max_result {
  * (bounded work; upper stays certified either way).  An early exit: when
  * `threshold` is finite and the bound shows p <= threshold everywhere, or a
  * point with p > threshold is found, the search stops (answering a sign
- * question needs no more).  tol >= 0, max_pieces >= 1. */
+ * question needs no more; a NaN or infinite threshold is none).
+ * PHF_E_NULL; PHF_E_BAD_ARG for a degree out of range or max_pieces < 1;
+ * PHF_E_NONFINITE for a NaN or infinite tol or coefficient; PHF_E_BAD_ARG
+ * for tol < 0. */
 PHF_API phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold,
                                  int max_pieces, phf_bpoly_max_result *out) PHF_WARN_UNUSED;
 
