@@ -234,13 +234,20 @@ phf_real phf_log(phf_real x)
     return (phf_real)log_d((double)x);
 }
 
+/* x - n PHF_TWO_PI, exactly.  Beyond |x| = 2 pi, fmod folds x exactly into
+ * (-2 pi, 2 pi) (as sincos_d does; k PHF_TWO_PI for a large k would round,
+ * by up to an ulp of x: for |x| >~ 1e16 more than pi).  Then k is -1, 0 or
+ * 1 and every subtraction below is exact: a nonzero k needs |r| near pi or
+ * beyond, where r and PHF_TWO_PI are multiples of 2^-51 and so is a
+ * difference below 4.  Rounding in k may leave r a hair outside (-pi, pi];
+ * one (exact) correction each way. */
 phf_real phf_wrap_angle(phf_real x)
 {
     phf_real k, r;
     if (!phf_isfinite(x)) return x - x;
+    if (phf_fabs(x) > PHF_TWO_PI) x = (phf_real)fmod((double)x, (double)PHF_TWO_PI);
     k = phf_floor((x + PHF_PI) / PHF_TWO_PI);
     r = x - k * PHF_TWO_PI;
-    /* Rounding may leave r a hair outside (-pi, pi]; one correction each way. */
     if (r <= -PHF_PI) r += PHF_TWO_PI;
     if (r > PHF_PI) r -= PHF_TWO_PI;
     return r;

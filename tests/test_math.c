@@ -151,6 +151,54 @@ START_TEST(wrap_angle_lands_in_half_open_interval)
 }
 END_TEST
 
+/* phf_wrap_angle(x) = x - n PHF_TWO_PI exactly, n the integer that puts it
+ * in (-pi, pi] (phf_math.h), for every finite x: x random over every
+ * magnitude from 1e-3 to DBL_MAX, both signs (112 568 of 1e6 random x in
+ * [1e6, 1e18] used to land outside (-pi, pi]).  The reference reduces in
+ * long double, by fmodl (exact) and one exact correction, so it is the
+ * exact x - n PHF_TWO_PI too (and a double); the identity sin/cos(wrap(x))
+ * = sin/cos(x) checks it against the true 2 pi where PHF_TWO_PI's own error
+ * (2.4e-16) times n stays small, up to |x| = 1e6. */
+static double wrap_reference(double x)
+{
+    long double two_pi = (long double)PHF_TWO_PI, pi = (long double)PHF_PI;
+    long double r = fmodl((long double)x, two_pi);
+    if (r > pi) r -= two_pi;
+    if (r <= -pi) r += two_pi;
+    return (double)r;
+}
+
+START_TEST(wrap_angle_is_exact_at_every_magnitude)
+{
+    static const double special[] = { DBL_MAX, -DBL_MAX, 1e300, 3e300, 1e20, 1e17, 1e16, 1e15, 1e6,
+                                      PHF_TWO_PI, -PHF_TWO_PI, 2.0 * PHF_TWO_PI, 3.0 * PHF_PI, -3.0 * PHF_PI,
+                                      1e-300, 5e-324, 0.0 };
+    phf_rng r;
+    int i;
+    phf_rng_seed(&r, 17u, 5u);
+    for (i = 0; i < 400000; ++i) {
+        double e = test_uniform(&r, -3.0, 308.25), m = test_uniform(&r, 1.0, 10.0);
+        double x = (i & 1 ? -1.0 : 1.0) * fmin(m * pow(10.0, e), DBL_MAX), w = phf_wrap_angle(x);
+        if (i % 4 == 2) { x = test_uniform(&r, 1e6, 1e18); w = phf_wrap_angle(x); }
+        ck_assert_msg(w > -PHF_PI && w <= PHF_PI, "wrap(%.17g) = %.17g", x, w);
+        ck_assert_msg(!(w < wrap_reference(x)) && !(w > wrap_reference(x)),
+                      "wrap(%.17g) = %.17g, exact %.17g", x, w, wrap_reference(x));
+        if (fabs(x) <= 1e6) {
+            ck_assert_close(sin(w), sin(x), 1e-10);
+            ck_assert_close(cos(w), cos(x), 1e-10);
+        }
+    }
+    for (i = 0; i < (int)(sizeof special / sizeof special[0]); ++i) {
+        double w = phf_wrap_angle(special[i]), wn = phf_wrap_angle(-special[i]);
+        ck_assert(w > -PHF_PI && w <= PHF_PI && wn > -PHF_PI && wn <= PHF_PI);
+        ck_assert(!(w < wrap_reference(special[i])) && !(w > wrap_reference(special[i])));
+        ck_assert(!(wn < wrap_reference(-special[i])) && !(wn > wrap_reference(-special[i])));
+    }
+    ck_assert(phf_wrap_angle(-PHF_PI) <= PHF_PI && phf_wrap_angle(-PHF_PI) >= PHF_PI);   /* -pi -> pi */
+    ck_assert(isnan(phf_wrap_angle(-INFINITY)) && isnan(phf_wrap_angle(NAN)));
+}
+END_TEST
+
 START_TEST(constants_are_the_nearest_doubles)
 {
     ck_assert(PHF_PI == 3.141592653589793 && PHF_PI == acos(-1.0));
@@ -170,6 +218,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, log_within_2_ulp_of_libm);
     tcase_add_test(tc, log_special_values);
     tcase_add_test(tc, wrap_angle_lands_in_half_open_interval);
+    tcase_add_test(tc, wrap_angle_is_exact_at_every_magnitude);
     tcase_add_test(tc, constants_are_the_nearest_doubles);
     suite_add_tcase(s, tc);
     return s;

@@ -70,7 +70,12 @@ PHF_API phf_real phf_cos(phf_real x);
 PHF_API void phf_sincos(phf_real x, phf_real *s, phf_real *c);
 /* Angle of (x, y) in (-pi, pi]. */
 PHF_API phf_real phf_atan2(phf_real y, phf_real x);
-/* x wrapped to (-pi, pi]. */
+/* x wrapped to (-pi, pi]: exactly x - n PHF_TWO_PI (no rounding), n the
+ * integer that puts it in (-PHF_PI, PHF_PI], for every finite x (large |x|
+ * folded first by an exact fmod).  PHF_TWO_PI is the double nearest 2 pi,
+ * 2.4e-16 below it, so the result differs from the true x mod 2 pi by
+ * about 2.4e-16 |n| (4e-11 at |x| = 1e6; meaningless beyond ~1e15, as
+ * any angle of that size is).  NaN for NaN and +-Inf. */
 PHF_API phf_real phf_wrap_angle(phf_real x);
 /* Natural logarithm, <= 2 ulp (tested against libm) for every positive
  * finite x, subnormals included; log(+0) = -inf, log(+inf) = +inf, NaN for
