@@ -643,18 +643,40 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
 /* ---- The final verdict ---------------------------------------------------------- */
 
 static void violation_at(phf_plan_result *res, phf_constraint which, int seg, int slot, int rect,
-                         phf_real t, phf_real value, phf_real limit)
+                         phf_real t, phf_real value, phf_real limit, int decided)
 {
     phf_plan_violation *v = &res->violation;
     if (!res->feasible) return;          /* keep the first one */
     res->feasible = 0;
     v->which = which; v->segment = seg; v->slot = slot; v->obstacle = rect;
     v->t = t; v->value = value; v->limit = limit;
+    v->decided = decided;
     v->where = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (seg >= 0 && seg < res->n_segments) {
         phf_vec2 p;
         if (phf_ph5_position(&res->segment[seg], t, &p) == PHF_OK) v->where = p;
     }
+}
+
+/* A certified check that returned a status (its output unspecified): the
+ * constraint is not proven, and nothing was found either (phf_plan.h:
+ * decided = 0, t and value 0). */
+static void curve_check_failed(phf_curve_check *cc)
+{
+    cc->verdict = PHF_VERDICT_UNDECIDED;
+    cc->lower = cc->upper = PHF_R(0.0);
+    cc->rect = -1;
+    cc->t = PHF_R(0.0);
+    cc->pieces = 0;
+}
+
+static void check_failed(phf_check *ck, phf_constraint which, phf_real limit)
+{
+    ck->ok = 0;
+    ck->which = which;
+    ck->t = ck->value = PHF_R(0.0);
+    ck->limit = limit;
+    ck->decided = 0;
 }
 
 static void verify_segment(const phf_scenario *sc, phf_real kappa_max, int k, phf_plan_result *res)
@@ -664,21 +686,26 @@ static void verify_segment(const phf_scenario *sc, phf_real kappa_max, int k, ph
     phf_curve_check cc;
     phf_check ck;
     int u;
-    if (phf_bezier_clearance(&sc->map, seg->p, 6, f->safety_radius, CHECK_DEPTH, &cc) != PHF_OK ||
-        cc.verdict != PHF_VERDICT_CLEAR)
-        violation_at(res, PHF_CONSTRAINT_CLEARANCE, k, -1, cc.rect, cc.t, cc.upper, f->safety_radius);
-    if (phf_bezier_in_area(&sc->map, seg->p, 6, PHF_R(0.0), CHECK_DEPTH, &cc) != PHF_OK ||
-        cc.verdict != PHF_VERDICT_CLEAR)
-        violation_at(res, PHF_CONSTRAINT_AREA, k, -1, -1, cc.t, cc.upper, PHF_R(0.0));
-    if (phf_verify_curvature(seg->w, kappa_max, &ck) != PHF_OK || !ck.ok)
-        violation_at(res, PHF_CONSTRAINT_CURVATURE, k, -1, -1, ck.t, ck.value, kappa_max);
+    if (phf_bezier_clearance(&sc->map, seg->p, 6, f->safety_radius, CHECK_DEPTH, &cc) != PHF_OK)
+        curve_check_failed(&cc);
+    if (cc.verdict != PHF_VERDICT_CLEAR)
+        violation_at(res, PHF_CONSTRAINT_CLEARANCE, k, -1, cc.rect, cc.t, cc.upper, f->safety_radius,
+                     cc.verdict == PHF_VERDICT_VIOLATED);
+    if (phf_bezier_in_area(&sc->map, seg->p, 6, PHF_R(0.0), CHECK_DEPTH, &cc) != PHF_OK)
+        curve_check_failed(&cc);
+    if (cc.verdict != PHF_VERDICT_CLEAR)
+        violation_at(res, PHF_CONSTRAINT_AREA, k, -1, -1, cc.t, cc.upper, PHF_R(0.0),
+                     cc.verdict == PHF_VERDICT_VIOLATED);
+    if (phf_verify_curvature(seg->w, kappa_max, &ck) != PHF_OK)
+        check_failed(&ck, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if (!ck.ok) violation_at(res, PHF_CONSTRAINT_CURVATURE, k, -1, -1, ck.t, ck.value, kappa_max, ck.decided);
     for (u = 0; u < f->n_slots; ++u) {
         const phf_uav_limits *l = &f->uav[u];
-        if (phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min, l->speed_max, l->turn_rate_max, &ck) != PHF_OK) {
-            violation_at(res, PHF_CONSTRAINT_TURN_RATE, k, u, -1, PHF_R(0.0), PHF_R(0.0), l->turn_rate_max);
-        } else if (!ck.ok) {
-            violation_at(res, ck.which, k, u, -1, ck.t, ck.value, ck.limit);
-        }
+        /* A status here leaves all three of the UAV's limits unproven; it is
+         * reported under the first that phf_verify_uav decides. */
+        if (phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min, l->speed_max, l->turn_rate_max, &ck) != PHF_OK)
+            check_failed(&ck, PHF_CONSTRAINT_SPEED_MAX, l->speed_max);
+        if (!ck.ok) violation_at(res, ck.which, k, u, -1, ck.t, ck.value, ck.limit, ck.decided);
     }
 }
 
@@ -933,6 +960,7 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
                              : kd.limit == PHF_LIMIT_SPEED_MIN ? PHF_CONSTRAINT_SPEED_MIN
                                                                : PHF_CONSTRAINT_TURN_RATE;
         res->violation.slot = kd.slot;
+        res->violation.decided = 1;
         res->violation.value = sc->formation.speed;
         res->violation.limit = kd.limit == PHF_LIMIT_SPEED_MAX ? sc->formation.uav[kd.slot].speed_max
                                                                 : sc->formation.uav[kd.slot].speed_min;

@@ -354,6 +354,39 @@ START_TEST(blocked_unreachable_and_bad_input)
 }
 END_TEST
 
+/* A certified check that fails with a status is reported as what it is:
+ * not proven (decided = 0, value 0), not a violation found.  A path 2e100
+ * km long (an empty map that large): its segments' speed polynomials
+ * overflow, so phf_verify_uav returns a status for every UAV; the plan used
+ * to report a turn-rate violation of value 0 there (phf_plan.h). */
+START_TEST(a_check_that_fails_is_reported_not_proven)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 2; set.opt.populations = 1; set.opt.particles = 4;
+    sc.map.n_rects = 0; sc.map.n_radars = 0;
+    sc.map.area[0] = sc.map.area[1] = -1.7e308;
+    sc.map.area[2] = sc.map.area[3] = 1.7e308;
+    sc.start.x = -1e100; sc.start.y = 0.0; sc.start.heading = 0.0;
+    sc.goal.x = 1e100; sc.goal.y = 0.0; sc.goal.heading = 0.0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_ge(res.n_segments, 1);
+    ck_assert(!res.feasible);
+    ck_assert_int_eq(res.violation.which, PHF_CONSTRAINT_SPEED_MAX);
+    ck_assert_int_eq(res.violation.slot, 0);
+    ck_assert_int_eq(res.violation.segment, 0);
+    ck_assert(!res.violation.decided);
+    ck_assert(!(res.violation.value < 0.0) && !(res.violation.value > 0.0));
+    ck_assert_close(res.violation.limit, sc.formation.uav[0].speed_max, 0.0);
+    /* A violation found is decided: the paper formation too fast. */
+    paper_pose_fill[0](&sc, &set);
+    sc.formation.speed = 130.0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert(!res.feasible && res.violation.decided);
+}
+END_TEST
+
 /* A formation flying outside a UAV's band plans "infeasible", not an error. */
 START_TEST(formation_that_cannot_fly_is_infeasible)
 {
@@ -839,6 +872,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, warm_start_replan_is_no_worse);
     tcase_add_test(tc, blocked_unreachable_and_bad_input);
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
+    tcase_add_test(tc, a_check_that_fails_is_reported_not_proven);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
     tcase_add_test(tc, junction_and_samples_check_the_result_shape);
     tcase_add_test(tc, uav_samples_validate_the_formation);

@@ -140,7 +140,17 @@ typedef struct phf_joint {
     phf_real turn_rate_jump[PHF_MAX_SLOTS]; /* per UAV, exact turn rate after - before, rad/s */
 } phf_joint;
 
-/* The first hard constraint the final path breaks. */
+/* The first hard constraint the final path breaks, or could not be proven
+ * to keep.  decided = 1: a point that breaks it was found (value at t, on
+ * `segment`).  decided = 0: the certified check could not prove it within
+ * its work limit (a PHF_VERDICT_UNDECIDED clearance or area verdict, a
+ * phf_check with decided = 0; value and t are then the worst point the
+ * check saw), or the check itself returned a status (a segment whose
+ * numbers leave its range, e.g. lengths ~1e100 km: value and t 0); a UAV
+ * check (phf_verify_uav) that returns a status leaves all three of the
+ * UAV's limits unproven and is reported as PHF_CONSTRAINT_SPEED_MAX, the
+ * first it decides, with limit speed_max.  Either way the plan is not
+ * feasible. */
 typedef struct phf_plan_violation {
     phf_constraint which;         /* PHF_CONSTRAINT_NONE when the plan is feasible */
     int segment;                  /* segment index, -1 if not about a segment */
@@ -149,6 +159,7 @@ typedef struct phf_plan_violation {
     phf_real t;                   /* curve parameter on the segment */
     phf_vec2 where;               /* centre position there, km */
     phf_real value, limit;        /* the quantity and its limit (unit of the constraint) */
+    int decided;                  /* 1: found broken at t; 0: not proven (see above) */
 } phf_plan_violation;
 
 typedef struct phf_plan_result {

@@ -104,7 +104,10 @@ void cli_violation_message(const phf_plan_result *r, char *buf, size_t cap)
         n += (size_t)snprintf(buf + n, cap - n, " of UAV %d", r->violation.slot);
     if (n < cap && which == PHF_CONSTRAINT_CLEARANCE && r->violation.obstacle >= 0)
         n += (size_t)snprintf(buf + n, cap - n, " from obstacles[%d]", r->violation.obstacle);
-    if (n < cap)
+    if (n < cap && !r->violation.decided)   /* not found broken: not proven (phf_plan.h) */
+        n += (size_t)snprintf(buf + n, cap - n, ": not proven within limit %.6g %s (the certified check "
+                              "could not decide it)", limit, unit);
+    else if (n < cap)
         n += (size_t)snprintf(buf + n, cap - n, ": %s%.6g %s %s limit %.6g %s (by %.3g %s)",
                               absolute ? "magnitude " : "", absolute ? fabs(value) : value, unit,
                               lower ? "<" : ">", limit, unit,

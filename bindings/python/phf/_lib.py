@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 
 #: PHF_ABI_VERSION of the headers these mirrors were written from.
-ABI_VERSION = 3
+ABI_VERSION = 4
 
 # ---- Capacities (include/phf/phf_config.h defaults) -------------------------
 _DEFAULT_CAPACITIES = {
@@ -355,7 +355,7 @@ class Joint(ctypes.Structure):
 
 class PlanViolation(ctypes.Structure):
     _fields_ = [("which", c_int), ("segment", c_int), ("slot", c_int), ("obstacle", c_int), ("t", real),
-                ("where", Vec2), ("value", real), ("limit", real)]
+                ("where", Vec2), ("value", real), ("limit", real), ("decided", c_int)]
 
 
 class PlanResult(ctypes.Structure):

@@ -59,9 +59,13 @@ def violation_message(r):
         msg += " from obstacles[%d]" % v.obstacle
     absolute = v.which in (1, 4)          # curvature and turn rate are limited in magnitude
     value = abs(v.value) if absolute else v.value
-    msg += ": %s%.6g %s %s limit %.6g %s (by %.3g %s)" % ("magnitude " if absolute else "", value, unit,
-                                                          "<" if lower else ">", v.limit, unit,
-                                                          v.limit - value if lower else value - v.limit, unit)
+    if not v.decided:                     # not found broken: not proven (phf_plan.h)
+        msg += ": not proven within limit %.6g %s (the certified check could not decide it)" % (v.limit, unit)
+    else:
+        msg += ": %s%.6g %s %s limit %.6g %s (by %.3g %s)" % ("magnitude " if absolute else "", value, unit,
+                                                              "<" if lower else ">", v.limit, unit,
+                                                              v.limit - value if lower else value - v.limit,
+                                                              unit)
     if v.segment >= 0:
         msg += ", segment %d at t = %.4f" % (v.segment, v.t)
     return msg + ", near (%.4g, %.4g) km" % (v.where.x, v.where.y)
