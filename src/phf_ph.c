@@ -495,10 +495,19 @@ static phf_vec2 bezier5_point(const phf_vec2 p[6], phf_real t)
     return b[0];
 }
 
+/* Every number of a caller's segment finite (their consistency, all
+ * derived from w, is trusted: phf_ph.h). */
 static phf_status seg_check(const phf_ph5 *seg)
 {
+    int i;
     if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length))
         return PHF_E_NONFINITE;
+    for (i = 0; i < 6; ++i)
+        if (!phf_v2_isfinite(seg->p[i]) || !phf_isfinite(seg->s[i])) return PHF_E_NONFINITE;
+    for (i = 0; i < 5; ++i)
+        if (!phf_isfinite(seg->sigma[i])) return PHF_E_NONFINITE;
+    for (i = 0; i < 3; ++i)
+        if (!phf_isfinite(seg->knum[i])) return PHF_E_NONFINITE;
     return PHF_OK;
 }
 
@@ -556,8 +565,10 @@ static void eval_unchecked(const phf_ph5 *seg, phf_real t, phf_ph5_point *o)
 phf_status phf_ph5_eval_frame(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out)
 {
     phf_vec2 w, dw;
+    phf_status st;
     if (!seg || !out) return PHF_E_NULL;
     if (!phf_isfinite(t)) return PHF_E_NONFINITE;
+    if ((st = seg_check(seg)) != PHF_OK) return st;
     if (!t_in_unit(t)) return PHF_E_BAD_ARG;
     frame_unchecked(seg, t, 1, 1, out, &w, &dw);
     return PHF_OK;
@@ -576,8 +587,10 @@ phf_status phf_ph5_eval(const phf_ph5 *seg, phf_real t, phf_ph5_point *out)
 
 phf_status phf_ph5_position(const phf_ph5 *seg, phf_real t, phf_vec2 *pos)
 {
+    phf_status st;
     if (!seg || !pos) return PHF_E_NULL;
     if (!phf_isfinite(t)) return PHF_E_NONFINITE;
+    if ((st = seg_check(seg)) != PHF_OK) return st;
     if (!t_in_unit(t)) return PHF_E_BAD_ARG;
     *pos = bezier5_point(seg->p, t);
     return phf_v2_isfinite(*pos) ? PHF_OK : PHF_E_NONFINITE;
@@ -1593,7 +1606,9 @@ static const phf_ph5 *energy_unit_scale(const phf_ph5 *seg, phf_ph5 *tmp, phf_re
     c2 = c * c;
     *tmp = *seg;
     for (i = 0; i < 3; ++i) tmp->w[i] = phf_v2_scale(seg->w[i], c);
-    for (i = 0; i < 6; ++i) { tmp->p[i] = phf_v2_scale(seg->p[i], c2); tmp->s[i] = seg->s[i] * c2; }
+    /* p is not read by the energy: left as it is (scaled, it could overflow
+     * where the segment is tiny and far out, and fail seg_check). */
+    for (i = 0; i < 6; ++i) tmp->s[i] = seg->s[i] * c2;
     for (i = 0; i < 5; ++i) tmp->sigma[i] = seg->sigma[i] * c2;
     for (i = 0; i < 3; ++i) tmp->knum[i] = seg->knum[i] * c2;
     tmp->length = seg->length * c2;

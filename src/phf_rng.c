@@ -1,4 +1,5 @@
 /* phf_rng.c -- PCG32 (XSH RR 64/32), following the reference pcg-c-basic. */
+#include <math.h>
 #include "phf/phf_rng.h"
 
 #define PCG32_MULT 6364136223846793005ULL
@@ -27,13 +28,18 @@ static double pcg_uniform(phf_rng *rng)
     return ((double)a * 67108864.0 + (double)b) * (1.0 / 9007199254740992.0);
 }
 
+/* The public functions return values, not statuses: a NULL generator
+ * draws nothing and gives 0 (next, below), NaN (uniform, range) or leaves
+ * nothing seeded (phf_rng.h).  One test per call; pcg_next stays bare. */
 uint32_t phf_rng_next(phf_rng *rng)
 {
+    if (!rng) return 0u;
     return pcg_next(rng);
 }
 
 void phf_rng_seed(phf_rng *rng, uint64_t seed, uint64_t stream)
 {
+    if (!rng) return;
     rng->state = 0u;
     rng->inc = (stream << 1u) | 1u;
     (void)pcg_next(rng);
@@ -43,12 +49,15 @@ void phf_rng_seed(phf_rng *rng, uint64_t seed, uint64_t stream)
 
 double phf_rng_uniform(phf_rng *rng)
 {
+    if (!rng) return (double)NAN;
     return pcg_uniform(rng);
 }
 
 phf_real phf_rng_range(phf_rng *rng, phf_real lo, phf_real hi)
 {
-    phf_real r = lo + (phf_real)pcg_uniform(rng) * (hi - lo);
+    phf_real r;
+    if (!rng) return (phf_real)NAN;
+    r = lo + (phf_real)pcg_uniform(rng) * (hi - lo);
     /* Rounding can land exactly on hi; keep the interval half-open. */
     return (r < hi || !(hi > lo)) ? r : lo;
 }
@@ -57,7 +66,7 @@ uint32_t phf_rng_below(phf_rng *rng, uint32_t n)
 {
     uint32_t threshold, r = 0u;
     int tries;
-    if (n == 0u) return 0u;
+    if (!rng || n == 0u) return 0u;
     threshold = (uint32_t)(-n) % n;
     /* Each try is rejected with probability < 1/2; the loop is bounded so
      * that every loop in the core has a fixed worst case (after 64

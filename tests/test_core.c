@@ -82,6 +82,17 @@ START_TEST(different_seeds_and_streams_differ)
 }
 END_TEST
 
+/* A NULL generator is safe (phf_rng.h): nothing drawn, 0 or NaN. */
+START_TEST(rng_null_is_safe)
+{
+    phf_rng_seed(NULL, 1u, 2u);
+    ck_assert_uint_eq(phf_rng_next(NULL), 0u);
+    ck_assert_uint_eq(phf_rng_below(NULL, 6u), 0u);
+    ck_assert(isnan(phf_rng_uniform(NULL)));
+    ck_assert(isnan(phf_rng_range(NULL, 0.0, 1.0)));
+}
+END_TEST
+
 START_TEST(capacities_match_the_config)
 {
     phf_capacities c;
@@ -109,6 +120,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, pcg32_reference_vector);
     tcase_add_test(tc, uniform_is_in_unit_interval_with_the_right_mean);
     tcase_add_test(tc, different_seeds_and_streams_differ);
+    tcase_add_test(tc, rng_null_is_safe);
     suite_add_tcase(s, tc);
     return s;
 }

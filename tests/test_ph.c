@@ -1328,6 +1328,51 @@ START_TEST(cusp_is_reported)
 END_TEST
 
 
+/* Every function taking a segment refuses one with a number that is not
+ * finite, whichever field holds it (phf_ph.h): phf_ph5_eval_frame and
+ * phf_ph5_position trusted the segment and returned NaN with PHF_OK. */
+START_TEST(segment_functions_refuse_non_finite_fields)
+{
+    phf_rng r;
+    int f, trial;
+    phf_rng_seed(&r, 4242u, 1u);
+    for (trial = 0; trial < 20; ++trial) {
+        const phf_ph5 good = random_candidate(&r);
+        for (f = 0; f < 33; ++f) {
+            phf_ph5 seg = good, left, right;
+            phf_ph5_point pt;
+            phf_ph5_frame fr;
+            phf_ph5_kmax km;
+            phf_vec2 pos;
+            double v = (f + trial) % 2 ? NAN : INFINITY, x, e;
+            if (f < 6) seg.w[f / 2].x = v;                      /* w (6 numbers) */
+            else if (f < 18) { if (f % 2) seg.p[(f - 6) / 2].y = v; else seg.p[(f - 6) / 2].x = v; }
+            else if (f < 24) seg.s[f - 18] = v;
+            else if (f < 29) seg.sigma[f - 24] = v;
+            else if (f < 32) seg.knum[f - 29] = v;
+            else seg.length = v;
+            ck_assert_status(phf_ph5_eval(&seg, 0.5, &pt), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_eval_frame(&seg, 0.5, &fr), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_position(&seg, 0.5, &pos), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_arc_length(&seg, 0.5, &x), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_param_at_length(&seg, 0.0, &x), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_eval_at_length(&seg, 0.0, &pt), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_total_turning(&seg, &x), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_bending_energy(&seg, 1e-6, &x, &e), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_max_curvature(&seg, 1e-6, &km), PHF_E_NONFINITE);
+            ck_assert_status(phf_ph5_split(&seg, 0.5, &left, &right), PHF_E_NONFINITE);
+        }
+        {   /* and the good one passes */
+            phf_ph5 seg = good;
+            phf_ph5_frame fr;
+            phf_vec2 pos;
+            ck_assert_ok(phf_ph5_eval_frame(&seg, 0.5, &fr));
+            ck_assert_ok(phf_ph5_position(&seg, 0.5, &pos));
+        }
+    }
+}
+END_TEST
+
 /* The lean frame is the same computation as the full evaluation, bit for bit. */
 START_TEST(frame_matches_eval_bit_for_bit)
 {
@@ -1365,6 +1410,7 @@ static Suite *make_suite(void)
     tcase_set_timeout(tc, 30);
     tcase_add_test(tc, sizes_are_reported);
     tcase_add_test(tc, frame_matches_eval_bit_for_bit);
+    tcase_add_test(tc, segment_functions_refuse_non_finite_fields);
     tcase_add_test(tc, all_four_interpolants_meet_the_hermite_data);
     tcase_add_test(tc, hodograph_is_pythagorean);
     tcase_add_test(tc, arc_length_matches_adaptive_simpson);

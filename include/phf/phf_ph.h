@@ -39,7 +39,9 @@ extern "C" {
 
 /* One quintic PH segment.  Fill it with phf_ph5_hermite() or
  * phf_ph5_from_preimage(); the fields are derived from w and must stay
- * consistent, so treat the struct as read-only. */
+ * consistent, so treat the struct as read-only.  Every function below that
+ * takes a segment checks that all its numbers are finite (PHF_E_NONFINITE);
+ * their consistency with w is trusted, not checked. */
 typedef struct phf_ph5 {
     phf_vec2 p[6];      /* Bezier control points, km: r(0) = p[0], r(1) = p[5] */
     phf_vec2 w[3];      /* preimage Bernstein coefficients (complex), sqrt(km) */
@@ -140,12 +142,14 @@ PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_eval(const phf_ph5 *seg, phf_real t, phf_ph5_point *out);
 
 /* The same values as phf_ph5_eval() for pos, tangent, sigma, kappa and
- * dkappa_ds, bit for bit, without the rest; t in [0, 1].  The segment is
- * trusted (no consistency check): for inner loops. */
+ * dkappa_ds, bit for bit, without the rest (no arc length, no atan2: for
+ * inner loops); t in [0, 1].  The same checks and statuses as
+ * phf_ph5_eval(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_eval_frame(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out);
 
-/* Only r(t), km (de Casteljau on the control points); t in [0, 1]. */
+/* Only r(t), km (de Casteljau on the control points); t in [0, 1].  The
+ * same checks and statuses as phf_ph5_eval(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_position(const phf_ph5 *seg, phf_real t, phf_vec2 *pos);
 
