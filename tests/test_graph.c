@@ -1,4 +1,5 @@
 /* test_graph.c -- shortest paths, candidate waypoints, the waypoint graph. */
+#include <stddef.h>
 #include "check_util.h"
 #include "phf/phf_graph.h"
 
@@ -817,6 +818,21 @@ START_TEST(capacities)
 }
 END_TEST
 
+/* phf_graph.h gives sizeof(phf_apsp) as a formula, and its figure at the
+ * default capacity with 8-byte doubles (the number the header used to give
+ * by hand, 163844, was 4 bytes short). */
+START_TEST(apsp_size_is_the_documented_formula)
+{
+    size_t v2 = (size_t)PHF_MAX_GRAPH_VERTICES * PHF_MAX_GRAPH_VERTICES;
+    size_t align = offsetof(struct { char c; phf_real r; }, r);
+    size_t raw = offsetof(phf_apsp, dist) + v2 * (sizeof(phf_real) + sizeof(short));
+    ck_assert_uint_eq(phf_sizeof_apsp(), (raw + align - 1) / align * align);
+    ck_assert_uint_eq(phf_sizeof_apsp(), sizeof(phf_apsp));
+    if (PHF_MAX_GRAPH_VERTICES == 128 && sizeof(phf_real) == 8 && align == 8 && sizeof(int) == 4)
+        ck_assert_uint_eq(phf_sizeof_apsp(), 163848u);
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("graph");
@@ -826,6 +842,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, both_match_exhaustive_search_on_small_graphs);
     tcase_add_test(tc, floyd_warshall_and_dijkstra_agree_on_random_graphs);
     tcase_add_test(tc, shortest_path_statuses);
+    tcase_add_test(tc, apsp_size_is_the_documented_formula);
     suite_add_tcase(s, tc);
     tc = tcase_create("candidates_and_graph");
     tcase_set_timeout(tc, 60);

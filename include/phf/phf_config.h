@@ -52,8 +52,11 @@ typedef double phf_real;
 #ifndef PHF_DT_MAX_POINTS
 #define PHF_DT_MAX_POINTS 256
 #endif
-/* Triangles, counting the ones that touch the three super-triangle
- * vertices during construction: at most 2(n+3) - 5 for n+3 vertices. */
+/* Triangles during construction, the ghost triangles included: the
+ * "super-triangle" is one symbolic vertex at infinity joined to every hull
+ * edge (src/phf_delaunay.c), so n points make 2(n + 1) - 4 = 2n - 2
+ * triangles (a triangulated sphere of n + 1 vertices); 2(n + 3) leaves 8
+ * to spare. */
 #define PHF_DT_MAX_TRIANGLES (2 * (PHF_DT_MAX_POINTS + 3))
 /* Edges of one triangulation: at most 3n - 3 - h <= 3n. */
 #define PHF_DT_MAX_EDGES (3 * PHF_DT_MAX_POINTS)

@@ -39,9 +39,12 @@ extern "C" {
 #define PHF_GRAPH_NO_EDGE PHF_R(-1.0)
 
 /* ---- Floyd-Warshall: all pairs ---------------------------------------------
- * O(n^3) time, O(n^2) memory.  At the default PHF_MAX_GRAPH_VERTICES = 128:
- * dist 128*128*8 = 131072 bytes, next 128*128*2 = 32768 bytes, 163844 bytes
- * with the count (phf_sizeof_apsp() gives the exact figure of a build). */
+ * O(n^3) time, O(n^2) memory: with V = PHF_MAX_GRAPH_VERTICES,
+ * sizeof(phf_apsp) = offsetof(phf_apsp, dist) + V^2 (sizeof(phf_real) +
+ * sizeof(short)), rounded up to a multiple of phf_real's alignment (the
+ * count n and its padding before dist; tests/test_graph.c checks it;
+ * phf_sizeof_apsp() gives a build's figure): 8 + 10 V^2 = 163848 bytes at
+ * the default V = 128 with 8-byte doubles. */
 typedef struct phf_apsp {
     int n;                                                   /* vertices */
     /* dist[i*n+j]: cost of a cheapest path i -> j, PHF_GRAPH_NO_EDGE if none;
@@ -204,7 +207,8 @@ typedef struct phf_graph_params {
     phf_real safety_radius;  /* R_uavs, km, >= 0 */
     phf_real kappa_max;      /* the formation's curvature bound, 1/km, > 0 */
     phf_real w_length;       /* alpha, cost per km, > 0 */
-    phf_real w_radar;        /* beta, cost per unit of radar cost R (so in cost x km^3), >= 0 */
+    phf_real w_radar;        /* gamma (the planner's phf_plan_settings.w_radar), cost per unit of radar
+                                cost R (so in cost x km^3), >= 0 */
     phf_real w_turn;         /* cost per km of minimum-radius turn at the lead points, >= 0 (w_length is a fair choice) */
     phf_real radar_d_min;    /* km, > 0: the radar integrand is 1/max(d, radar_d_min)^4 (phf_radar_cost_segment) */
 } phf_graph_params;

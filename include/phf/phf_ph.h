@@ -48,8 +48,11 @@ typedef struct phf_ph5 {
     phf_real sigma[5];  /* sigma(t) = |r'(t)| as degree-4 Bernstein coefficients, km */
     phf_real s[6];      /* s(t) = arc length from t = 0, degree-5 Bernstein coefficients, km;
                            s[0] = 0, s[5] = length */
-    phf_real knum[3];   /* N(t) = Im(conj(w) w') as degree-2 Bernstein coefficients, km:
-                           kappa(t) = 2 N(t) / sigma(t)^2 */
+    phf_real knum[3];   /* N(t) = Im(conj(w) w') = u v' - v u' (w = u + i v; Farouki's
+                           curvature numerator) as degree-2 Bernstein coefficients, km:
+                           kappa(t) = 2 N(t) / sigma(t)^2.  N is this polynomial in every
+                           formula of this header, src/phf_ph.c and src/phf_plan_sample.c;
+                           the polynomial phf_verify.h builds is 2 N. */
     phf_real length;    /* total arc length, km (= s[5]) */
 } phf_ph5;
 
