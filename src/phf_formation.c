@@ -214,7 +214,8 @@ static phf_vec2 slot_position(phf_vec2 slot, const phf_centre_state *c)
 }
 
 /* The UAV's velocity in the centre's frame is V_f (a T + b N); speed and
- * exact turn rate follow without trigonometry.  Returns 0 when Q <= 0. */
+ * exact turn rate follow without trigonometry.  Returns 0 when Q <= 0 or
+ * Q, the speed or the turn rate is not finite (overflow). */
 static phf_real q_of(phf_vec2 slot, phf_real kappa, phf_real *a, phf_real *b)
 {
     *a = PHF_R(1.0) - kappa * slot.y;   /* along T */
@@ -234,7 +235,7 @@ static int rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_re
     if (!(q > PHF_R(0.0)) || !phf_isfinite(q)) return 0;
     *uav_speed = speed * phf_sqrt(q);
     *turn_rate = speed * (kappa + slot.x * dkappa / q) / M_PER_KM;
-    return phf_isfinite(*turn_rate);
+    return phf_isfinite(*uav_speed) && phf_isfinite(*turn_rate);
 }
 
 int phf_uav_rates_unchecked(phf_vec2 slot, phf_real speed, phf_real kappa, phf_real dkappa,

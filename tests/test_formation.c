@@ -698,6 +698,12 @@ START_TEST(rates_match_the_exact_state)
         ck_assert_status(phf_uav_rates(phf_v2(0.0, 0.0), 0.0, 0.1, 0.0, &v, &w), PHF_E_BAD_ARG);
         ck_assert_status(phf_uav_rates(phf_v2(0.0, 0.0), 100.0, NAN, 0.0, &v, &w), PHF_E_NONFINITE);
         ck_assert_status(phf_uav_rates(phf_v2(0.0, 0.0), 100.0, 0.1, 0.0, NULL, &w), PHF_E_NULL);
+        /* Finite inputs whose results overflow (phf_formation.h): Q, the
+         * turn rate, the speed alone (Q = 1e12, turn rate 1e300 rad/s). */
+        ck_assert_status(phf_uav_rates(phf_v2(1e200, 0.0), 100.0, 1e200, 0.0, &v, &w), PHF_E_DEGENERATE);
+        ck_assert_status(phf_uav_rates(phf_v2(0.5, 0.0), 1e300, 1e10, 0.0, &v, &w), PHF_E_DEGENERATE);
+        ck_assert_status(phf_uav_rates(phf_v2(0.0, 1e6), 1e303, 1.0, 0.0, &v, &w), PHF_E_DEGENERATE);
+        ck_assert_status(phf_uav_rates(phf_v2(0.0, 1e6), 1e290, 1.0, 0.0, &v, &w), PHF_OK);
     }
 }
 END_TEST

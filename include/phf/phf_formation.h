@@ -162,8 +162,12 @@ PHF_API PHF_WARN_UNUSED phf_status phf_uav_state_exact(phf_vec2 slot, phf_real s
 /* Speed (m/s) and exact turn rate (rad/s) of the UAV in `slot` (km) when the
  * centre flies at `speed` (m/s) with curvature kappa (1/km) and dkappa/ds
  * (1/km^2): the part of phf_uav_state_exact that needs no trigonometry, for
- * fitness functions that sample it thousands of times.  PHF_E_DEGENERATE
- * when Q <= 0 (the slot at the centre of curvature). */
+ * fitness functions that sample it thousands of times.  PHF_E_NULL,
+ * PHF_E_NONFINITE (an input NaN or Inf), PHF_E_BAD_ARG (speed <= 0);
+ * PHF_E_DEGENERATE when Q <= 0 (the slot at the centre of curvature) or
+ * when Q, the speed or the turn rate overflows (finite inputs whose result
+ * is not finite, e.g. kappa 1e200 1/km): treat it as an unbounded
+ * violation.  On any status other than PHF_OK the outputs are unspecified. */
 PHF_API PHF_WARN_UNUSED phf_status phf_uav_rates(phf_vec2 slot, phf_real speed, phf_real kappa,
                                                  phf_real dkappa, phf_real *uav_speed,
                                                  phf_real *turn_rate);
