@@ -1226,7 +1226,7 @@ static phf_status check_radar_args(const phf_radar *radar, phf_real d_min, const
     if (!cost) return PHF_E_NULL;
     if ((st = check_radar(radar)) != PHF_OK) return st;
     if (!phf_isfinite(d_min)) return PHF_E_NONFINITE;
-    if (!(d_min > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    if (!(d_min >= PHF_RADAR_MIN_D_MIN)) return PHF_E_BAD_ARG;   /* d_min^4 stays a normal double */
     return PHF_OK;
 }
 
@@ -1465,7 +1465,7 @@ static phf_status check_map_radar_args(const phf_threat_map *map, phf_real d_min
     if (!cost) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_isfinite(d_min)) return PHF_E_NONFINITE;
-    if (!(d_min > PHF_R(0.0)) || n_p < 0 || n_p > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
+    if (!(d_min >= PHF_RADAR_MIN_D_MIN) || n_p < 0 || n_p > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
     return PHF_OK;
 }
 

@@ -34,7 +34,7 @@ static phf_status check_params(const phf_graph_params *p)
         !phf_isfinite(p->w_radar) || !phf_isfinite(p->w_turn) || !phf_isfinite(p->radar_d_min))
         return PHF_E_NONFINITE;
     if (p->safety_radius < PHF_R(0.0) || !(p->kappa_max > PHF_R(0.0)) || !(p->w_length > PHF_R(0.0)) ||
-        p->w_radar < PHF_R(0.0) || p->w_turn < PHF_R(0.0) || !(p->radar_d_min > PHF_R(0.0)))
+        p->w_radar < PHF_R(0.0) || p->w_turn < PHF_R(0.0) || !(p->radar_d_min >= PHF_RADAR_MIN_D_MIN))
         return PHF_E_BAD_ARG;
     return PHF_OK;
 }

@@ -34,7 +34,7 @@ int phf_screen_near_rects(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf
 
 /* The closed-form radar cost of the segment a-b over every radar of the
  * map, the same bits as phf_map_radar_cost_polyline(map, {a, b}, 2, d_min, 0);
- * d_min > 0. */
+ * d_min >= PHF_RADAR_MIN_D_MIN (below it every radar would add 0). */
 phf_real phf_screen_segment_radar(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real d_min);
 
 /* Stage 1's screen (phf_leg_screen in phf_plan.h) for the polyline whose

@@ -1119,6 +1119,44 @@ START_TEST(radar_segment_special_cases)
 }
 END_TEST
 
+/* d_min has a floor, PHF_RADAR_MIN_D_MIN (phf_geom.h): at it the cost of a
+ * segment through the centre is finite and the closed form's; below it
+ * (d_min = 1e-110 gave +inf with PHF_OK) every radar cost refuses d_min, and
+ * the graph its radar_d_min. */
+START_TEST(radar_d_min_has_a_floor)
+{
+    static const double below[] = { 1e-110, 1e-80, 0.99e-60, 5e-324, 0.0, -1.0 };
+    phf_radar rad;
+    phf_threat_map m;
+    phf_vec2 p[2];
+    phf_real c;
+    double d = PHF_RADAR_MIN_D_MIN;
+    int i;
+    rad.center = phf_v2(0.0, 0.0);
+    rad.radius = 10.0;
+    p[0] = phf_v2(-5.0, 0.0); p[1] = phf_v2(5.0, 0.0);
+    memset(&m, 0, sizeof m);
+    m.area[2] = m.area[3] = 100.0;
+    m.n_radars = 1; m.radar[0] = rad;
+    ck_assert_ok(phf_radar_cost_segment(&rad, p[0], p[1], d, &c));
+    ck_assert(isfinite(c));
+    /* 2 d / d^4 inside the clamp, 2 int_d^5 u^-4 du outside it. */
+    assert_relative(c, 2.0 / (d * d * d) + 2.0 / 3.0 * (1.0 / (d * d * d) - 1.0 / 125.0), 1e-12);
+    ck_assert_ok(phf_radar_cost_segment(&rad, p[0], p[1], 1e-3, &c));
+    assert_relative(c, 2.0 / 1e-9 + 2.0 / 3.0 * (1.0 / 1e-9 - 1.0 / 125.0), 1e-12);
+    for (i = 0; i < (int)(sizeof below / sizeof below[0]); ++i) {
+        phf_graph_params gp = { 0.1, 0.45, 0.03, 0.1, 0.03, below[i] };
+        static phf_graph g;
+        ck_assert_status(phf_radar_cost_segment(&rad, p[0], p[1], below[i], &c), PHF_E_BAD_ARG);
+        ck_assert_status(phf_radar_cost_bezier(&rad, p, 2, below[i], 16, &c), PHF_E_BAD_ARG);
+        ck_assert_status(phf_radar_cost_bezier_sampled(&rad, p, 2, below[i], 16, &c), PHF_E_BAD_ARG);
+        ck_assert_status(phf_map_radar_cost_polyline(&m, p, 2, below[i], 0, &c), PHF_E_BAD_ARG);
+        ck_assert_status(phf_map_radar_cost_bezier(&m, p, 2, below[i], 0, &c), PHF_E_BAD_ARG);
+        ck_assert_status(phf_graph_build(&m, &gp, phf_v2(10, 50), 0.0, phf_v2(90, 50), 0.0, &g), PHF_E_BAD_ARG);
+    }
+}
+END_TEST
+
 START_TEST(radar_bezier_quadrature_matches_closed_form_on_straight_curves)
 {
     phf_rng g;
@@ -1382,6 +1420,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, leg_screen_is_the_public_polyline_measure);
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);
     tcase_add_test(tc, radar_segment_special_cases);
+    tcase_add_test(tc, radar_d_min_has_a_floor);
     tcase_add_test(tc, radar_bezier_quadrature_matches_closed_form_on_straight_curves);
     tcase_add_test(tc, radar_bezier_quadrature_matches_adaptive_quadrature_on_curves);
     tcase_add_test(tc, sampling_rule_converges_to_the_exact_cost);

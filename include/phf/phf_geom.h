@@ -66,6 +66,9 @@ PHF_API size_t phf_sizeof_threat_map(void);
 #define PHF_RADAR_DEFAULT_PANELS 16
 /* Most samples (N_p, or Bezier chords) one call may ask for. */
 #define PHF_GEOM_MAX_SAMPLES 100000
+/* The least radar clamp distance d_min (km) the radar costs accept (see
+ * "Radar cost" below). */
+#define PHF_RADAR_MIN_D_MIN PHF_R(1e-60)
 
 /* Checks a map: every number finite, area and rectangles with min <= max,
  * radii > 0, 0 <= n_rects <= PHF_MAX_OBSTACLES, 0 <= n_radars <=
@@ -76,7 +79,15 @@ PHF_API size_t phf_sizeof_threat_map(void);
  * src/phf_internal_geom.h). */
 PHF_API PHF_WARN_UNUSED phf_status phf_threat_map_validate(const phf_threat_map *map);
 
-/* ---- Exact distances ----------------------------------------------------
+/* ---- Distances in closed form --------------------------------------------
+ * "Exact" below means a closed form, no bound and no iteration; the value
+ * is computed in double precision, with an absolute error of a few ulp of
+ * the largest |coordinate| involved (points, segment ends, rectangle
+ * sides: about 1e-15 of it), and from squares of coordinate differences,
+ * which overflow once those exceed ~1e154 km (the result is then
+ * meaningless: +inf where tested).  Meant for coordinates within ~1e150 km;
+ * already at that scale a 1 km distance or penetration is below the
+ * rounding (see phf_curve_check).
  * Euclidean distance from p to the closed rectangle: 0 inside or on it. */
 PHF_API PHF_WARN_UNUSED phf_status phf_point_rect_distance(phf_vec2 p, const phf_rect *rect, phf_real *dist);
 
@@ -108,8 +119,13 @@ typedef struct phf_curve_check {
     /* Bounds on the measured minimum over the whole path (km): the signed
      * distance to the nearest rectangle (clearance tests: the distance
      * outside, minus the penetration depth inside) or the area slack (area
-     * tests): lower <= minimum <= upper.  Exact (lower == upper) for points
-     * and segments.  For curves the lower bound is certified (the curve lies
+     * tests): lower <= minimum <= upper.  For points and segments lower ==
+     * upper, the closed-form value of the distances above: exact up to
+     * their rounding, a few ulp of the largest |coordinate| (so at unit
+     * scale ~1e-15 km, but with coordinates ~1e150 km a segment crossing a
+     * rectangle 1 km deep can come out as touching it, 0, which r = 0
+     * counts as clear), and meaningless past ~1e154 km.  For curves the lower
+     * bound is certified (the curve lies
      * in the convex hull of each piece's control points, and a rounding
      * allowance of 1e-12 * max(1, largest |coordinate|) is subtracted; 1e-5
      * in a float build); the upper bound is the value at the witness point
@@ -208,9 +224,13 @@ PHF_API PHF_WARN_UNUSED phf_status phf_bezier_violation(const phf_threat_map *ma
  * Cost of a path for one radar: the integral over the part of the path
  * inside the disc of 1/d^4 ds, d = distance to the centre (km), 1/km^3.
  * Passing through (or very near) the centre would make it infinite, so d is
- * clamped: the integrand is 1/max(d, d_min)^4 with d_min > 0 (km) an
- * argument; choose d_min well below the closest approach that matters (it
- * changes nothing for paths that keep d >= d_min).
+ * clamped: the integrand is 1/max(d, d_min)^4 with d_min >=
+ * PHF_RADAR_MIN_D_MIN (km) an argument (PHF_E_BAD_ARG below: d_min^4 would
+ * leave the double range, and a segment through the centre, whose cost is
+ * about 8 / (3 d_min^3), came out +inf with PHF_OK at d_min = 1e-110);
+ * choose d_min well below the closest approach that matters (it changes
+ * nothing for paths that keep d >= d_min).  A straight segment's cost is
+ * then finite, at most ~8 / (3 d_min^3) <= 3e180.
  *
  * Straight segment: in closed form, with h the distance of the line to the
  * centre and u the coordinate along it,

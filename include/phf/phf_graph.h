@@ -210,7 +210,8 @@ typedef struct phf_graph_params {
     phf_real w_radar;        /* gamma (the planner's phf_plan_settings.w_radar), cost per unit of radar
                                 cost R (so in cost x km^3), >= 0 */
     phf_real w_turn;         /* cost per km of minimum-radius turn at the lead points, >= 0 (w_length is a fair choice) */
-    phf_real radar_d_min;    /* km, > 0: the radar integrand is 1/max(d, radar_d_min)^4 (phf_radar_cost_segment) */
+    phf_real radar_d_min;    /* km, >= PHF_RADAR_MIN_D_MIN: the radar integrand is 1/max(d, radar_d_min)^4
+                                (phf_radar_cost_segment) */
 } phf_graph_params;
 
 typedef struct phf_graph {
