@@ -49,14 +49,14 @@ PHF_API void phf_bpoly_const(phf_bpoly *p, phf_real v);
 PHF_API phf_real phf_bpoly_eval(const phf_bpoly *p, phf_real t);
 
 /* out = a * b (degrees add). PHF_E_CAPACITY past PHF_BPOLY_MAX_DEGREE. */
-PHF_API phf_status phf_bpoly_mul(const phf_bpoly *a, const phf_bpoly *b, phf_bpoly *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_bpoly_mul(const phf_bpoly *a, const phf_bpoly *b, phf_bpoly *out);
 
 /* out = sa * a + sb * b, the lower degree raised to the higher. */
-PHF_API phf_status phf_bpoly_lincomb(phf_real sa, const phf_bpoly *a, phf_real sb,
-                                     const phf_bpoly *b, phf_bpoly *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_bpoly_lincomb(phf_real sa, const phf_bpoly *a, phf_real sb,
+                                                     const phf_bpoly *b, phf_bpoly *out);
 
 /* out = the same polynomial written with a higher degree. */
-PHF_API phf_status phf_bpoly_elevate(const phf_bpoly *a, int degree, phf_bpoly *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_bpoly_elevate(const phf_bpoly *a, int degree, phf_bpoly *out);
 
 /* out = dp/dt (degree - 1; the derivative of a constant is 0 of degree 0);
  * degree -1 for a NULL p or a degree out of range. */
@@ -85,8 +85,8 @@ typedef struct phf_bpoly_max_result {
  * PHF_E_NULL; PHF_E_BAD_ARG for a degree out of range or max_pieces < 1;
  * PHF_E_NONFINITE for a NaN or infinite tol or coefficient; PHF_E_BAD_ARG
  * for tol < 0. */
-PHF_API phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold,
-                                 int max_pieces, phf_bpoly_max_result *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold,
+                                                 int max_pieces, phf_bpoly_max_result *out);
 
 #ifdef __cplusplus
 }

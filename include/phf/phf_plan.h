@@ -298,7 +298,7 @@ typedef struct phf_plan_workspace {
     int n_warm;
 } phf_plan_workspace;
 
-PHF_API phf_status phf_plan_settings_default(phf_plan_settings *s) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_settings_default(phf_plan_settings *s);
 
 /* Plans `sc` with `settings` into `result`, using `ws` as scratch.
  * *result is cleared on entry, whatever the status: keep the plan being
@@ -310,8 +310,8 @@ PHF_API phf_status phf_plan_settings_default(phf_plan_settings *s) PHF_WARN_UNUS
  * an obstacle; PHF_E_UNREACHABLE when the graph has no path; argument
  * statuses as usual.  A formation that can fly no turn gives PHF_OK with
  * feasible = 0 and no segments. */
-PHF_API phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
-                            phf_plan_workspace *ws, phf_plan_result *result) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
+                                            phf_plan_workspace *ws, phf_plan_result *result);
 
 /* A result passed back in (phf_plan_sample_uav, phf_plan_junction) must
  * have the shape phf_plan gives a path: 2 <= n_waypoints <=
@@ -336,8 +336,9 @@ typedef struct phf_uav_sample {
     phf_real curvature;           /* 1/km, of the UAV's own path */
 } phf_uav_sample;
 typedef int (*phf_uav_sample_fn)(void *data, const phf_uav_sample *s);
-PHF_API phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f, int slot,
-                                       phf_real dt, phf_uav_sample_fn fn, void *data) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
+                                                       int slot, phf_real dt, phf_uav_sample_fn fn,
+                                                       void *data);
 
 /* The plan's waypoints as the phf-plan/1 format lists them: one at every
  * segment end, k = 0 .. n_segments (start first, goal last), so that segment
@@ -346,8 +347,8 @@ PHF_API phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_forma
  * between, with the curve's own heading, modulus |r'| and curvature there.
  * *is_waypoint (may be NULL) says whether junction k is an optimised
  * waypoint (a leg end). */
-PHF_API phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out,
-                                     int *is_waypoint) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out,
+                                                     int *is_waypoint);
 
 PHF_API size_t phf_sizeof_plan_workspace(void);
 PHF_API size_t phf_sizeof_plan_result(void);
