@@ -137,6 +137,9 @@ static phf_status check_pose(const phf_pose *p)
 
 /* ---- Progress and stop ------------------------------------------------------ */
 
+/* Every progress report, the optimiser's before each generation and
+ * run_stage's at the end of a stage: a nonzero answer stops the plan
+ * (x->stopped; a later stage keeps its heuristic particle). */
 static int on_generation(void *data, int generation, long evaluations, phf_real best)
 {
     phf_plan_scratch *x = (phf_plan_scratch *)data;
@@ -628,10 +631,9 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
         st = phf_opt_run(opt, pb, &x->set->opt, &ws->stage.opt, out);
         if (st != PHF_OK && st != PHF_E_STOPPED) return st;   /* stopped: best so far is in out */
     }
-    /* The optimiser reports before each generation; report the end too. */
-    if (x->set->progress && !x->stopped)
-        (void)x->set->progress(x->set->progress_data, stage, out->generations,
-                               x->evals_before + out->evaluations, out->fitness);
+    /* The optimiser reports before each generation; report the end too,
+     * through the same code (a stop asked there stops the plan). */
+    if (!x->stopped) (void)on_generation(x, out->generations, out->evaluations, out->fitness);
     res->n_conv[stage - 1] = out->generations;
     for (g = 0; g < out->generations && g < PHF_MAX_GENERATIONS; ++g) res->conv[stage - 1][g] = out->history[g];
     x->evals_before += out->evaluations;
@@ -641,18 +643,40 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
 /* ---- The final verdict ---------------------------------------------------------- */
 
 static void violation_at(phf_plan_result *res, phf_constraint which, int seg, int slot, int rect,
-                         phf_real t, phf_real value, phf_real limit)
+                         phf_real t, phf_real value, phf_real limit, int decided)
 {
     phf_plan_violation *v = &res->violation;
     if (!res->feasible) return;          /* keep the first one */
     res->feasible = 0;
     v->which = which; v->segment = seg; v->slot = slot; v->obstacle = rect;
     v->t = t; v->value = value; v->limit = limit;
+    v->decided = decided;
     v->where = phf_v2(PHF_R(0.0), PHF_R(0.0));
     if (seg >= 0 && seg < res->n_segments) {
         phf_vec2 p;
         if (phf_ph5_position(&res->segment[seg], t, &p) == PHF_OK) v->where = p;
     }
+}
+
+/* A certified check that returned a status (its output unspecified): the
+ * constraint is not proven, and nothing was found either (phf_plan.h:
+ * decided = 0, t and value 0). */
+static void curve_check_failed(phf_curve_check *cc)
+{
+    cc->verdict = PHF_VERDICT_UNDECIDED;
+    cc->lower = cc->upper = PHF_R(0.0);
+    cc->rect = -1;
+    cc->t = PHF_R(0.0);
+    cc->pieces = 0;
+}
+
+static void check_failed(phf_check *ck, phf_constraint which, phf_real limit)
+{
+    ck->ok = 0;
+    ck->which = which;
+    ck->t = ck->value = PHF_R(0.0);
+    ck->limit = limit;
+    ck->decided = 0;
 }
 
 static void verify_segment(const phf_scenario *sc, phf_real kappa_max, int k, phf_plan_result *res)
@@ -662,21 +686,26 @@ static void verify_segment(const phf_scenario *sc, phf_real kappa_max, int k, ph
     phf_curve_check cc;
     phf_check ck;
     int u;
-    if (phf_bezier_clearance(&sc->map, seg->p, 6, f->safety_radius, CHECK_DEPTH, &cc) != PHF_OK ||
-        cc.verdict != PHF_VERDICT_CLEAR)
-        violation_at(res, PHF_CONSTRAINT_CLEARANCE, k, -1, cc.rect, cc.t, cc.upper, f->safety_radius);
-    if (phf_bezier_in_area(&sc->map, seg->p, 6, PHF_R(0.0), CHECK_DEPTH, &cc) != PHF_OK ||
-        cc.verdict != PHF_VERDICT_CLEAR)
-        violation_at(res, PHF_CONSTRAINT_AREA, k, -1, -1, cc.t, cc.upper, PHF_R(0.0));
-    if (phf_verify_curvature(seg->w, kappa_max, &ck) != PHF_OK || !ck.ok)
-        violation_at(res, PHF_CONSTRAINT_CURVATURE, k, -1, -1, ck.t, ck.value, kappa_max);
+    if (phf_bezier_clearance(&sc->map, seg->p, 6, f->safety_radius, CHECK_DEPTH, &cc) != PHF_OK)
+        curve_check_failed(&cc);
+    if (cc.verdict != PHF_VERDICT_CLEAR)
+        violation_at(res, PHF_CONSTRAINT_CLEARANCE, k, -1, cc.rect, cc.t, cc.upper, f->safety_radius,
+                     cc.verdict == PHF_VERDICT_VIOLATED);
+    if (phf_bezier_in_area(&sc->map, seg->p, 6, PHF_R(0.0), CHECK_DEPTH, &cc) != PHF_OK)
+        curve_check_failed(&cc);
+    if (cc.verdict != PHF_VERDICT_CLEAR)
+        violation_at(res, PHF_CONSTRAINT_AREA, k, -1, -1, cc.t, cc.upper, PHF_R(0.0),
+                     cc.verdict == PHF_VERDICT_VIOLATED);
+    if (phf_verify_curvature(seg->w, kappa_max, &ck) != PHF_OK)
+        check_failed(&ck, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if (!ck.ok) violation_at(res, PHF_CONSTRAINT_CURVATURE, k, -1, -1, ck.t, ck.value, kappa_max, ck.decided);
     for (u = 0; u < f->n_slots; ++u) {
         const phf_uav_limits *l = &f->uav[u];
-        if (phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min, l->speed_max, l->turn_rate_max, &ck) != PHF_OK) {
-            violation_at(res, PHF_CONSTRAINT_TURN_RATE, k, u, -1, PHF_R(0.0), PHF_R(0.0), l->turn_rate_max);
-        } else if (!ck.ok) {
-            violation_at(res, ck.which, k, u, -1, ck.t, ck.value, ck.limit);
-        }
+        /* A status here leaves all three of the UAV's limits unproven; it is
+         * reported under the first that phf_verify_uav decides. */
+        if (phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min, l->speed_max, l->turn_rate_max, &ck) != PHF_OK)
+            check_failed(&ck, PHF_CONSTRAINT_SPEED_MAX, l->speed_max);
+        if (!ck.ok) violation_at(res, ck.which, k, u, -1, ck.t, ck.value, ck.limit, ck.decided);
     }
 }
 
@@ -709,22 +738,39 @@ static void fill_joints(const phf_formation *f, phf_plan_result *res)
     }
 }
 
+/* The shape of a caller's result, checked before anything reads it: a
+ * path (2 <= n_waypoints <= PHF_MAX_WAYPOINTS) of one segment per leg (G1)
+ * or PHF_G2_PIECES (G2), as finish_result writes it, so that every index
+ * below n_segments and n_waypoints is inside the arrays; every segment
+ * length finite (PHF_E_NONFINITE) and >= 0.  *pieces: segments per leg. */
+static phf_status check_result_shape(const phf_plan_result *r, int *pieces)
+{
+    int legs = r->n_waypoints - 1, k;
+    if (r->n_waypoints < 2 || r->n_waypoints > PHF_MAX_WAYPOINTS) return PHF_E_BAD_ARG;
+    if (r->n_segments == legs) *pieces = 1;
+    else if (r->n_segments == PHF_G2_PIECES * legs) *pieces = PHF_G2_PIECES;
+    else return PHF_E_BAD_ARG;
+    for (k = 0; k < r->n_segments; ++k)
+        if (!phf_isfinite(r->segment[k].length)) return PHF_E_NONFINITE;
+    for (k = 0; k < r->n_segments; ++k)
+        if (r->segment[k].length < PHF_R(0.0)) return PHF_E_BAD_ARG;
+    return PHF_OK;
+}
+
 phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out, int *is_waypoint)
 {
     int pieces;
+    phf_status st;
     if (!r || !out) return PHF_E_NULL;
-    if (r->n_waypoints < 2 || r->n_segments < 1 || r->n_segments % (r->n_waypoints - 1) != 0)
-        return PHF_E_BAD_ARG;
+    if ((st = check_result_shape(r, &pieces)) != PHF_OK) return st;
     if (k < 0 || k > r->n_segments) return PHF_E_BAD_ARG;
-    pieces = r->n_segments / (r->n_waypoints - 1);
     if (is_waypoint) *is_waypoint = (k % pieces == 0);
     if (k % pieces == 0) {
         *out = r->waypoint[k / pieces];
     } else {
         /* Inside a leg: the curve's own pose there, r'(0) = w0^2. */
         phf_ph5_point pt;
-        phf_status st = phf_ph5_eval(&r->segment[k], PHF_R(0.0), &pt);
-        if (st != PHF_OK) return st;
+        if ((st = phf_ph5_eval(&r->segment[k], PHF_R(0.0), &pt)) != PHF_OK) return st;
         out->x = pt.pos.x;
         out->y = pt.pos.y;
         out->heading = pt.heading;
@@ -914,6 +960,7 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
                              : kd.limit == PHF_LIMIT_SPEED_MIN ? PHF_CONSTRAINT_SPEED_MIN
                                                                : PHF_CONSTRAINT_TURN_RATE;
         res->violation.slot = kd.slot;
+        res->violation.decided = 1;
         res->violation.value = sc->formation.speed;
         res->violation.limit = kd.limit == PHF_LIMIT_SPEED_MAX ? sc->formation.uav[kd.slot].speed_max
                                                                 : sc->formation.uav[kd.slot].speed_min;
@@ -941,16 +988,14 @@ phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
 {
     phf_real total = PHF_R(0.0), ds, km_per_s;
     long n_steps, i;
-    int k, seg = 0;
+    int k, seg = 0, pieces;
     phf_real seg_start = PHF_R(0.0);
+    phf_status st;
     if (!r || !f || !fn) return PHF_E_NULL;
+    if ((st = phf_formation_validate(f)) != PHF_OK) return st;   /* n_slots, speed > 0, ... */
     if (!phf_isfinite(dt)) return PHF_E_NONFINITE;
     if (!(dt > PHF_R(0.0)) || slot < 0 || slot >= f->n_slots) return PHF_E_BAD_ARG;
-    /* A result of one leg per segment (G1) or PHF_G2_PIECES per leg (G2). */
-    if (r->n_waypoints < 2 || r->n_waypoints > PHF_MAX_WAYPOINTS ||
-        (r->n_segments != r->n_waypoints - 1 && r->n_segments != PHF_G2_PIECES * (r->n_waypoints - 1)))
-        return PHF_E_BAD_ARG;
-    if (!(f->speed > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    if ((st = check_result_shape(r, &pieces)) != PHF_OK) return st;
     for (k = 0; k < r->n_segments; ++k) total += r->segment[k].length;
     km_per_s = f->speed / PHF_R(1000.0);
     ds = dt * km_per_s;
@@ -963,7 +1008,6 @@ phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
         phf_uav_state us;
         phf_uav_sample out;
         phf_real local;
-        phf_status st;
         if (i == n_steps + 1 && !(total - (phf_real)n_steps * ds > PHF_R(1e-9) * total)) break;
         while (seg + 1 < r->n_segments && s > seg_start + r->segment[seg].length) {
             seg_start += r->segment[seg].length;

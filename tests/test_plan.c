@@ -217,6 +217,75 @@ START_TEST(stop_callback_still_gives_a_path)
 }
 END_TEST
 
+/* A stop asked for by the last report of a stage (generation ==
+ * settings.opt.generations) is a stop like any other (phf_plan.h): asked
+ * at the end of stage 1, stage 2 does not run (no generation, no report,
+ * one evaluation: the heuristic particle kept, as after a stop inside
+ * stage 1) and the result says stopped; stage 1 itself ran to its end, so
+ * its waypoints and history are those of the plan run without a stop.
+ * Asked at the end of stage 2 there is nothing left to cut: the plan of
+ * the run without a stop, bit for bit, but for `stopped`. */
+typedef struct end_stop {
+    int stage, generations, calls[2];
+    long evals_at_stop;
+} end_stop;
+
+static int stop_at_stage_end(void *data, int stage, int generation, long evaluations, phf_real best)
+{
+    end_stop *e = (end_stop *)data;
+    (void)best;
+    ++e->calls[stage - 1];
+    if (stage == e->stage && generation == e->generations) { e->evals_at_stop = evaluations; return 1; }
+    return 0;
+}
+
+static phf_plan_result res3;
+
+START_TEST(stop_at_a_stage_end_stops_the_plan)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    end_stop e = { 1, 0, { 0, 0 }, -1 };
+    int i;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 10;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res2));      /* no stop */
+    ck_assert(!res2.stopped);
+    ck_assert_int_eq(res2.n_conv[1], 10);
+    e.generations = set.opt.generations;
+    set.progress = stop_at_stage_end;
+    set.progress_data = &e;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_eq(e.calls[0], 11);                  /* generations 0 .. 10 */
+    ck_assert(res.stopped);
+    ck_assert_int_eq(e.calls[1], 0);
+    ck_assert_int_eq(res.n_conv[1], 0);
+    ck_assert_int_eq(res.evaluations, e.evals_at_stop + 1);
+    ck_assert_int_eq(res.n_conv[0], res2.n_conv[0]);
+    ck_assert(memcmp(res.conv[0], res2.conv[0], sizeof res.conv[0]) == 0);
+    ck_assert_int_eq(res.n_waypoints, res2.n_waypoints);
+    for (i = 0; i < res.n_waypoints; ++i) {
+        ck_assert(!(res.waypoint[i].x < res2.waypoint[i].x) && !(res.waypoint[i].x > res2.waypoint[i].x));
+        ck_assert(!(res.waypoint[i].y < res2.waypoint[i].y) && !(res.waypoint[i].y > res2.waypoint[i].y));
+    }
+    ck_assert_int_eq(res.n_segments, res.n_waypoints - 1);
+    /* The same shape as a stop inside stage 1 (its last per-generation report). */
+    e.stage = 1; e.generations = set.opt.generations - 1; e.calls[0] = e.calls[1] = 0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res3));
+    ck_assert(res3.stopped);
+    ck_assert_int_eq(e.calls[1], 0);
+    ck_assert_int_eq(res3.n_conv[1], 0);
+    ck_assert_int_eq(res3.evaluations, e.evals_at_stop + 1);
+    /* At the end of stage 2: the unstopped plan, bit for bit, stopped set. */
+    e.stage = 2; e.generations = set.opt.generations; e.calls[0] = e.calls[1] = 0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res3));
+    ck_assert_int_eq(e.calls[1], 11);
+    ck_assert(res3.stopped);
+    res3.stopped = 0;
+    ck_assert(memcmp(&res3, &res2, sizeof res3) == 0);
+}
+END_TEST
+
 START_TEST(budget_is_honoured)
 {
     phf_scenario sc;
@@ -285,6 +354,39 @@ START_TEST(blocked_unreachable_and_bad_input)
 }
 END_TEST
 
+/* A certified check that fails with a status is reported as what it is:
+ * not proven (decided = 0, value 0), not a violation found.  A path 2e100
+ * km long (an empty map that large): its segments' speed polynomials
+ * overflow, so phf_verify_uav returns a status for every UAV; the plan used
+ * to report a turn-rate violation of value 0 there (phf_plan.h). */
+START_TEST(a_check_that_fails_is_reported_not_proven)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 2; set.opt.populations = 1; set.opt.particles = 4;
+    sc.map.n_rects = 0; sc.map.n_radars = 0;
+    sc.map.area[0] = sc.map.area[1] = -1.7e308;
+    sc.map.area[2] = sc.map.area[3] = 1.7e308;
+    sc.start.x = -1e100; sc.start.y = 0.0; sc.start.heading = 0.0;
+    sc.goal.x = 1e100; sc.goal.y = 0.0; sc.goal.heading = 0.0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_ge(res.n_segments, 1);
+    ck_assert(!res.feasible);
+    ck_assert_int_eq(res.violation.which, PHF_CONSTRAINT_SPEED_MAX);
+    ck_assert_int_eq(res.violation.slot, 0);
+    ck_assert_int_eq(res.violation.segment, 0);
+    ck_assert(!res.violation.decided);
+    ck_assert(!(res.violation.value < 0.0) && !(res.violation.value > 0.0));
+    ck_assert_close(res.violation.limit, sc.formation.uav[0].speed_max, 0.0);
+    /* A violation found is decided: the paper formation too fast. */
+    paper_pose_fill[0](&sc, &set);
+    sc.formation.speed = 130.0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert(!res.feasible && res.violation.decided);
+}
+END_TEST
+
 /* A formation flying outside a UAV's band plans "infeasible", not an error. */
 START_TEST(formation_that_cannot_fly_is_infeasible)
 {
@@ -350,6 +452,87 @@ START_TEST(uav_samples_cover_the_path_at_dt)
     ck_assert_int_eq(n, 5);
     ck_assert_status(phf_plan_sample_uav(&res, &sc.formation, 7, 1.0, count_samples, &n), PHF_E_BAD_ARG);
     ck_assert_status(phf_plan_sample_uav(&res, &sc.formation, 0, 0.0, count_samples, &n), PHF_E_BAD_ARG);
+}
+END_TEST
+
+/* phf_plan_junction and phf_plan_sample_uav read a caller's result: both
+ * check its shape alike (2 <= n_waypoints <= PHF_MAX_WAYPOINTS, one or
+ * PHF_G2_PIECES segments per leg, every segment length finite and >= 0)
+ * before indexing it, whatever the numbers. */
+START_TEST(junction_and_samples_check_the_result_shape)
+{
+    static const int bad[][2] = {   /* n_waypoints, n_segments */
+        { 0, 0 }, { 1, 0 }, { 2, 0 }, { -3, 4 }, { 2, 2 }, { 3, 4 }, { 3, 1 },
+        { 2, 100000 }, { PHF_MAX_WAYPOINTS + 1, PHF_MAX_WAYPOINTS }, { 40000, 39999 }
+    };
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_waypoint w;
+    long n = 0;
+    int i, isw;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 3;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_ok(phf_plan_junction(&res, res.n_segments, &w, &isw));
+    ck_assert(isw);
+    ck_assert_ok(phf_plan_sample_uav(&res, &sc.formation, 0, 10.0, count_samples, &n));
+    for (i = 0; i < (int)(sizeof bad / sizeof bad[0]); ++i) {
+        res2 = res;
+        res2.n_waypoints = bad[i][0];
+        res2.n_segments = bad[i][1];
+        ck_assert_status(phf_plan_junction(&res2, 1, &w, &isw), PHF_E_BAD_ARG);
+        ck_assert_status(phf_plan_junction(&res2, bad[i][1] / 2 + 1, &w, &isw), PHF_E_BAD_ARG);
+        ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_BAD_ARG);
+    }
+    /* The shapes of a G1 and a G2 result of two waypoints. */
+    res2 = res;
+    res2.n_waypoints = 2;
+    res2.n_segments = 1;
+    ck_assert_ok(phf_plan_junction(&res2, 1, &w, &isw));
+    ck_assert_ok(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n));
+    res2.n_segments = PHF_G2_PIECES;
+    res2.segment[1] = res2.segment[2] = res2.segment[0];
+    ck_assert_ok(phf_plan_junction(&res2, 1, &w, &isw));
+    ck_assert(!isw);
+    ck_assert_ok(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n));
+    /* A length that is not a number, or negative. */
+    res2 = res;
+    res2.segment[0].length = NAN;
+    ck_assert_status(phf_plan_junction(&res2, 0, &w, &isw), PHF_E_NONFINITE);
+    ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_NONFINITE);
+    res2.segment[0].length = -1.0;
+    ck_assert_status(phf_plan_junction(&res2, 0, &w, &isw), PHF_E_BAD_ARG);
+    ck_assert_status(phf_plan_sample_uav(&res2, &sc.formation, 0, 10.0, count_samples, &n), PHF_E_BAD_ARG);
+}
+END_TEST
+
+/* phf_plan_sample_uav validates the formation before it reads a slot:
+ * n_slots past the capacity (slot 900 of 1000 was read out of bounds), a
+ * slot outside the safety radius, a non-finite limit. */
+START_TEST(uav_samples_validate_the_formation)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_formation f;
+    long n = 0;
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 3;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    f = sc.formation;
+    f.n_slots = 1000;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 900, 1.0, count_samples, &n), PHF_E_CAPACITY);
+    f = sc.formation;
+    f.n_slots = 0;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_BAD_ARG);
+    f = sc.formation;
+    f.slot[1].x = 10.0 * f.safety_radius;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_BAD_ARG);
+    f = sc.formation;
+    f.uav[2].turn_rate_max = NAN;
+    ck_assert_status(phf_plan_sample_uav(&res, &f, 0, 1.0, count_samples, &n), PHF_E_NONFINITE);
+    ck_assert_status(phf_plan_sample_uav(&res, &sc.formation, sc.formation.n_slots, 1.0, count_samples, &n),
+                     PHF_E_BAD_ARG);
+    ck_assert_ok(phf_plan_sample_uav(&res, &sc.formation, sc.formation.n_slots - 1, 1.0, count_samples, &n));
 }
 END_TEST
 
@@ -684,11 +867,15 @@ static Suite *make_suite(void)
     tcase_add_test(tc, same_seed_same_bits_different_seed_differs);
     tcase_add_test(tc, uniform_start_differs_and_still_plans_ok);
     tcase_add_test(tc, stop_callback_still_gives_a_path);
+    tcase_add_test(tc, stop_at_a_stage_end_stops_the_plan);
     tcase_add_test(tc, budget_is_honoured);
     tcase_add_test(tc, warm_start_replan_is_no_worse);
     tcase_add_test(tc, blocked_unreachable_and_bad_input);
     tcase_add_test(tc, formation_that_cannot_fly_is_infeasible);
+    tcase_add_test(tc, a_check_that_fails_is_reported_not_proven);
     tcase_add_test(tc, uav_samples_cover_the_path_at_dt);
+    tcase_add_test(tc, junction_and_samples_check_the_result_shape);
+    tcase_add_test(tc, uav_samples_validate_the_formation);
     tcase_add_test(tc, stage1_fitness_equals_the_public_geometry);
     tcase_add_test(tc, stage2_reused_segments_give_the_fresh_fitness);
     tcase_add_test(tc, stage2_fitness_above_is_the_fitness_above_the_bar);

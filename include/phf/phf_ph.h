@@ -39,15 +39,20 @@ extern "C" {
 
 /* One quintic PH segment.  Fill it with phf_ph5_hermite() or
  * phf_ph5_from_preimage(); the fields are derived from w and must stay
- * consistent, so treat the struct as read-only. */
+ * consistent, so treat the struct as read-only.  Every function below that
+ * takes a segment checks that all its numbers are finite (PHF_E_NONFINITE);
+ * their consistency with w is trusted, not checked. */
 typedef struct phf_ph5 {
     phf_vec2 p[6];      /* Bezier control points, km: r(0) = p[0], r(1) = p[5] */
     phf_vec2 w[3];      /* preimage Bernstein coefficients (complex), sqrt(km) */
     phf_real sigma[5];  /* sigma(t) = |r'(t)| as degree-4 Bernstein coefficients, km */
     phf_real s[6];      /* s(t) = arc length from t = 0, degree-5 Bernstein coefficients, km;
                            s[0] = 0, s[5] = length */
-    phf_real knum[3];   /* N(t) = Im(conj(w) w') as degree-2 Bernstein coefficients, km:
-                           kappa(t) = 2 N(t) / sigma(t)^2 */
+    phf_real knum[3];   /* N(t) = Im(conj(w) w') = u v' - v u' (w = u + i v; Farouki's
+                           curvature numerator) as degree-2 Bernstein coefficients, km:
+                           kappa(t) = 2 N(t) / sigma(t)^2.  N is this polynomial in every
+                           formula of this header, src/phf_ph.c and src/phf_plan_sample.c;
+                           the polynomial phf_verify.h builds is 2 N. */
     phf_real length;    /* total arc length, km (= s[5]) */
 } phf_ph5;
 
@@ -140,12 +145,14 @@ PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_eval(const phf_ph5 *seg, phf_real t, phf_ph5_point *out);
 
 /* The same values as phf_ph5_eval() for pos, tangent, sigma, kappa and
- * dkappa_ds, bit for bit, without the rest; t in [0, 1].  The segment is
- * trusted (no consistency check): for inner loops. */
+ * dkappa_ds, bit for bit, without the rest (no arc length, no atan2: for
+ * inner loops); t in [0, 1].  The same checks and statuses as
+ * phf_ph5_eval(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_eval_frame(const phf_ph5 *seg, phf_real t, phf_ph5_frame *out);
 
-/* Only r(t), km (de Casteljau on the control points); t in [0, 1]. */
+/* Only r(t), km (de Casteljau on the control points); t in [0, 1].  The
+ * same checks and statuses as phf_ph5_eval(). */
 PHF_API PHF_WARN_UNUSED phf_status
 phf_ph5_position(const phf_ph5 *seg, phf_real t, phf_vec2 *pos);
 

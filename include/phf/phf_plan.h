@@ -69,7 +69,12 @@ typedef enum phf_continuity {
 /* Progress report: stage 1 or 2, generations completed so far (0: the
  * initial population has been evaluated; the last call of a stage reports
  * all its generations), evaluations of both stages, best fitness.
- * Return nonzero to stop (the best plan so far is still produced). */
+ * Return nonzero to stop, from any call, the last one of a stage included
+ * (the best plan so far is still produced, with result->stopped = 1): a
+ * stop in stage 1 (or at its end) runs no generation of stage 2, whose
+ * starting particle (the warm start when one is used, else the heuristic
+ * one of phf_plan_settings.uniform_start) is evaluated once and kept; a
+ * stop at the end of stage 2 changes nothing but result->stopped. */
 typedef int (*phf_plan_progress_fn)(void *data, int stage, int generation, long evaluations,
                                     phf_real best_fitness);
 
@@ -135,7 +140,17 @@ typedef struct phf_joint {
     phf_real turn_rate_jump[PHF_MAX_SLOTS]; /* per UAV, exact turn rate after - before, rad/s */
 } phf_joint;
 
-/* The first hard constraint the final path breaks. */
+/* The first hard constraint the final path breaks, or could not be proven
+ * to keep.  decided = 1: a point that breaks it was found (value at t, on
+ * `segment`).  decided = 0: the certified check could not prove it within
+ * its work limit (a PHF_VERDICT_UNDECIDED clearance or area verdict, a
+ * phf_check with decided = 0; value and t are then the worst point the
+ * check saw), or the check itself returned a status (a segment whose
+ * numbers leave its range, e.g. lengths ~1e100 km: value and t 0); a UAV
+ * check (phf_verify_uav) that returns a status leaves all three of the
+ * UAV's limits unproven and is reported as PHF_CONSTRAINT_SPEED_MAX, the
+ * first it decides, with limit speed_max.  Either way the plan is not
+ * feasible. */
 typedef struct phf_plan_violation {
     phf_constraint which;         /* PHF_CONSTRAINT_NONE when the plan is feasible */
     int segment;                  /* segment index, -1 if not about a segment */
@@ -144,12 +159,13 @@ typedef struct phf_plan_violation {
     phf_real t;                   /* curve parameter on the segment */
     phf_vec2 where;               /* centre position there, km */
     phf_real value, limit;        /* the quantity and its limit (unit of the constraint) */
+    int decided;                  /* 1: found broken at t; 0: not proven (see above) */
 } phf_plan_violation;
 
 typedef struct phf_plan_result {
     int feasible;                 /* 1: every hard constraint certified ("ok") */
     phf_plan_violation violation; /* when !feasible */
-    int stopped;                  /* 1: a progress callback stopped the run early */
+    int stopped;                  /* 1: a progress callback asked to stop (phf_plan_progress_fn) */
     phf_real kappa_max;           /* the paper's Eq. 18 bound, 1/km */
     phf_real kappa_max_exact;     /* the unlinearised bound (information), 1/km */
     int n_graph;                  /* graph path, start first, goal last */
@@ -290,7 +306,7 @@ typedef struct phf_plan_workspace {
     int n_warm;
 } phf_plan_workspace;
 
-PHF_API phf_status phf_plan_settings_default(phf_plan_settings *s) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_settings_default(phf_plan_settings *s);
 
 /* Plans `sc` with `settings` into `result`, using `ws` as scratch.
  * *result is cleared on entry, whatever the status: keep the plan being
@@ -302,12 +318,23 @@ PHF_API phf_status phf_plan_settings_default(phf_plan_settings *s) PHF_WARN_UNUS
  * an obstacle; PHF_E_UNREACHABLE when the graph has no path; argument
  * statuses as usual.  A formation that can fly no turn gives PHF_OK with
  * feasible = 0 and no segments. */
-PHF_API phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
-                            phf_plan_workspace *ws, phf_plan_result *result) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
+                                            phf_plan_workspace *ws, phf_plan_result *result);
+
+/* A result passed back in (phf_plan_sample_uav, phf_plan_junction) must
+ * have the shape phf_plan gives a path: 2 <= n_waypoints <=
+ * PHF_MAX_WAYPOINTS and n_segments = n_waypoints - 1 (G1) or PHF_G2_PIECES
+ * (n_waypoints - 1) (G2), else PHF_E_BAD_ARG (a result with no path, too);
+ * every segment length finite (PHF_E_NONFINITE) and >= 0 (PHF_E_BAD_ARG).
+ * The segments' other fields are trusted to be a phf_plan's (only the
+ * finiteness that phf_ph5.h's functions check is checked). */
 
 /* Per-UAV reference path: calls `fn` with samples of the UAV in `slot`
  * every dt seconds of centre time (t = s / V_f), the last one at the goal.
- * Stops early when fn returns nonzero. */
+ * Stops early when fn returns nonzero.  `f` is validated first
+ * (phf_formation_validate's statuses), then dt > 0 and 0 <= slot <
+ * f->n_slots (PHF_E_BAD_ARG), then the result's shape (above);
+ * PHF_E_CAPACITY for more than 1e7 samples. */
 typedef struct phf_uav_sample {
     phf_real t;                   /* s */
     phf_real x, y;                /* km */
@@ -317,8 +344,9 @@ typedef struct phf_uav_sample {
     phf_real curvature;           /* 1/km, of the UAV's own path */
 } phf_uav_sample;
 typedef int (*phf_uav_sample_fn)(void *data, const phf_uav_sample *s);
-PHF_API phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f, int slot,
-                                       phf_real dt, phf_uav_sample_fn fn, void *data) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_formation *f,
+                                                       int slot, phf_real dt, phf_uav_sample_fn fn,
+                                                       void *data);
 
 /* The plan's waypoints as the phf-plan/1 format lists them: one at every
  * segment end, k = 0 .. n_segments (start first, goal last), so that segment
@@ -327,8 +355,8 @@ PHF_API phf_status phf_plan_sample_uav(const phf_plan_result *r, const phf_forma
  * between, with the curve's own heading, modulus |r'| and curvature there.
  * *is_waypoint (may be NULL) says whether junction k is an optimised
  * waypoint (a leg end). */
-PHF_API phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out,
-                                     int *is_waypoint) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_plan_junction(const phf_plan_result *r, int k, phf_waypoint *out,
+                                                     int *is_waypoint);
 
 PHF_API size_t phf_sizeof_plan_workspace(void);
 PHF_API size_t phf_sizeof_plan_result(void);
