@@ -20,6 +20,7 @@ import os
 import re
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -296,6 +297,72 @@ def test_rate_repeats_and_loss_detection(T, tmp_path):
     assert rx.lost == {"PHF_UAV_1": 2}
     # UAV 1's path still completes from a later repeat's pages.
     assert rx.paths[1][0] == 8 and len(rx.paths[1][1]) == len(rx.paths[0][1])
+
+
+def test_listener_reports_a_channel_that_lost_everything(T, tmp_path):
+    """A UAV channel of which nothing arrives has no seq gap to show: the
+    listener used to print no LOST line at all for it (UAVs 4 and 5 of a
+    new user's six).  Now each round without a message on a slot's channel
+    is reported, and the UAVs left without their path at the end."""
+    log = tmp_path / "rate.lcmlog"
+    r = run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "--rate", "20", "--count", "3", "--plan-id", "8", "-q")
+    assert r.returncode == 0, r.stderr
+    events = list(L.read_log(log))
+    lines = []
+    rx = L.Receiver(T, out=lines.append)
+    for _, _, c, d in events:
+        if c != "PHF_UAV_2":
+            rx.handle(c, d)
+    assert [ln for ln in lines if ln.startswith("LOST")] == [
+        "LOST PHF_UAV_2 everything since formation seq 0 (no message for a whole round)",
+        "LOST PHF_UAV_2 everything since formation seq 1 (no message for a whole round)"]
+    assert rx.silent == {"PHF_UAV_2": 2} and rx.lost == {}
+    assert rx.missing() == [(2, 8, 0, None)]
+    # The same from the command line, with --complete: exit 1 and the UAV named.
+    cut = tmp_path / "cut.lcmlog"
+    with open(cut, "wb") as f:
+        for num, ts, c, d in events:
+            if c != "PHF_UAV_2":
+                f.write(struct.pack(">IqqiI", L.LOG_SYNC, num, ts, len(c), len(d)) + c.encode() + d)
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(cut), "--complete"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1, r.stderr
+    assert "INCOMPLETE UAV 2 plan=8: 0 of ? pages" in r.stdout
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(log), "--complete"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and r.stdout.count(" complete samples=") == 3 and "INCOMPLETE" not in r.stdout
+
+
+@pytest.mark.parametrize("cut", [1, 20, 27, 40, 500])
+def test_listener_log_with_a_truncated_last_event(T, tmp_path, cut):
+    """An lcm-logger killed while writing leaves a partial last event: the
+    listener warns and keeps every event before it (it died with a
+    traceback).  cut: bytes of the last event left (header is 28)."""
+    log = tmp_path / "a.lcmlog"
+    r = run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "--plan-id", "3", "-q")
+    assert r.returncode == 0, r.stderr
+    events = list(L.read_log(log))
+    data = log.read_bytes()
+    last = events[-1]
+    last_size = 28 + len(last[2]) + len(last[3])
+    assert cut < last_size
+    short = tmp_path / "short.lcmlog"
+    short.write_bytes(data[:len(data) - last_size + cut])
+    warned = []
+    assert list(L.read_log(short, warn=warned.append)) == events[:-1]
+    assert len(warned) == 1 and "a killed logger?" in warned[0] and f"{len(events) - 1} event(s) read" in warned[0]
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(short)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr and "warning:" in r.stderr and "partial one ignored" in r.stderr
+    assert r.stdout.count(" complete samples=") == 2             # UAVs 0 and 1; UAV 2 lacks its last page
+    assert "INCOMPLETE UAV 2 plan=3" in r.stdout
+    # A bad sync word is an error, not a traceback either.
+    bad = tmp_path / "bad.lcmlog"
+    bad.write_bytes(b"\0" * 40)
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(bad)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "bad sync word" in r.stderr and "Traceback" not in r.stderr
 
 
 ARM_GCC = shutil.which("arm-none-eabi-gcc")
