@@ -5,11 +5,14 @@
  * liblcm's lcm_eventlog reader).  Every message is decoded and compared
  * field by field with the plan: the segments' control points and bounds
  * with phf_plan_result, every UAV sample with phf_plan_sample_uav called
- * here, pages reassembled, sequence numbers and plan ids as doc/LCM.md
- * promises; the plan-file reader against the phf-plan/1 writer; replanning
- * from a pose with a warm start and a budget.
+ * here, pages reassembled (each page once a round, interleaved across the
+ * UAVs, in another order every round), sequence numbers and plan ids as
+ * doc/LCM.md promises; the pacing of the messages; the plan-file reader
+ * against the phf-plan/1 writer (and its refusals); replanning from a pose
+ * with a warm start and a budget.
  */
 #include <stdio.h>
+#include <time.h>
 #include <unistd.h>
 #include <lcm/eventlog.h>
 #include "check_util.h"
@@ -100,10 +103,14 @@ static void plan_truth(double dt)
     }
 }
 
-/* Counts of what a receiver saw, for checks across rounds. */
+/* Counts of what a receiver saw, for checks across rounds; the pages of
+ * the current round (page -> position in the round), and its interleave. */
 typedef struct seen {
     int formation, uav[PHF_MAX_SLOTS];
     int64_t next_seq_f, next_seq_u[PHF_MAX_SLOTS];
+    int round_uav_msgs;                          /* UAV messages of this round so far */
+    int got[PHF_MAX_SLOTS][PHF_UAV_PATH_T_MAX_PAGES];   /* 1 + position, 0: not yet */
+    int16_t order[PHF_MAX_SLOTS][PHF_UAV_PATH_T_MAX_PAGES];   /* pages in the order received */
 } seen;
 
 /* Decodes and checks one message against the truth; plan_id expected. */
@@ -144,6 +151,13 @@ static void check_msg(const rx_msg *m, const phf_plan_result *res, int64_t plan_
             ck_assert_close(d.offset_y[i], f->slot[i].y, 0);
         }
         phf_formation_path_t_decode_cleanup(&d);
+        /* The formation message opens a round: the previous one had every page once. */
+        if (sn->formation > 0)
+            for (i = 0; i < f->n_slots; i++)
+                ck_assert_int_eq(sn->uav[i] % ((T.n[i] + PHF_UAV_PATH_T_MAX_SAMPLES - 1)
+                                               / PHF_UAV_PATH_T_MAX_SAMPLES), 0);
+        memset(sn->got, 0, sizeof sn->got);
+        sn->round_uav_msgs = 0;
         sn->formation++;
     } else {
         phf_uav_path_t d;
@@ -159,7 +173,16 @@ static void check_msg(const rx_msg *m, const phf_plan_result *res, int64_t plan_
         ck_assert_int_eq(d.n_total, T.n[slot]);
         n_pages = (T.n[slot] + PHF_UAV_PATH_T_MAX_SAMPLES - 1) / PHF_UAV_PATH_T_MAX_SAMPLES;
         ck_assert_int_eq(d.n_pages, n_pages);
-        ck_assert_int_eq(d.page, sn->uav[slot] % n_pages);    /* pages in order */
+        ck_assert(d.page >= 0 && d.page < n_pages);
+        ck_assert_int_eq(sn->got[slot][d.page], 0);           /* each page once a round */
+        {
+            /* Interleaved: the q-th page of a UAV comes q rounds of the UAVs
+             * into the round (every UAV here has the same number of pages). */
+            int q = sn->uav[slot] % n_pages;
+            ck_assert_int_eq(sn->round_uav_msgs / f->n_slots, q);
+            sn->order[slot][q] = d.page;
+        }
+        sn->got[slot][d.page] = 1 + sn->round_uav_msgs++;
         ck_assert_int_eq(d.first, d.page * PHF_UAV_PATH_T_MAX_SAMPLES);
         ck_assert_int_eq(d.n_samples, d.page < n_pages - 1 ? PHF_UAV_PATH_T_MAX_SAMPLES
                                                            : T.n[slot] - d.first);
@@ -214,19 +237,28 @@ START_TEST(memq_two_rounds_field_by_field)
     expect = 1;
     for (i = 0; i < T.sc.formation.n_slots; i++)
         expect += (T.n[i] + PHF_UAV_PATH_T_MAX_SAMPLES - 1) / PHF_UAV_PATH_T_MAX_SAMPLES;
-    for (i = 0; i < 2; i++) {   /* a plan and its repeat: same plan_id, seq goes on */
+    for (i = 0; i < 3; i++) {   /* a plan and its repeats: same plan_id, seq goes on */
+        int j, q, n_pages = (T.n[0] + PHF_UAV_PATH_T_MAX_SAMPLES - 1) / PHF_UAV_PATH_T_MAX_SAMPLES;
         sent = pub_publish(lcm, &st, &p, 1000 + i, err, sizeof err);
         ck_assert_int_eq(sent, expect);
         drain(lcm, &RX);
         ck_assert_int_eq(RX.n, expect);
+        for (j = 0; j < RX.n; j++)
+            check_msg(&RX.m[j], &T.res, 4242, 1000 + i, &sn);
+        /* The first UAV turns per round; each UAV's pages in turn from the round's start page. */
         {
-            int j;
-            for (j = 0; j < RX.n; j++)
-                check_msg(&RX.m[j], &T.res, 4242, 1000 + i, &sn);
+            char ch[32];
+            snprintf(ch, sizeof ch, PUB_DEFAULT_UAV_PREFIX "%d", i % T.sc.formation.n_slots);
+            ck_assert_str_eq(RX.m[1].channel, ch);
         }
+        for (j = 0; j < T.sc.formation.n_slots; j++)
+            for (q = 0; q < n_pages; q++)
+                ck_assert_int_eq(sn.order[j][q], (pub_page_start((uint64_t)i, n_pages) + q) % n_pages);
+        if (i > 0)
+            ck_assert_int_ne(sn.order[0][0], 0);     /* rounds 1, 2 start elsewhere (pages 9, 3 of 16) */
         rx_free(&RX);
     }
-    check_round_counts(&sn, 2);
+    check_round_counts(&sn, 3);
     lcm_destroy(lcm);
     pub_plan_free(&p);
 }
@@ -444,17 +476,33 @@ START_TEST(replan_from_pose_new_plan_id_on_the_wire)
     ck_assert_int_eq(pub_state_init(&st, PUB_DEFAULT_FORMATION_CHANNEL, PUB_DEFAULT_UAV_PREFIX), 0);
     lcm = lcm_create("memq://");
     ck_assert_ptr_nonnull(lcm);
-    ck_assert_ptr_nonnull(lcm_subscribe(lcm, PUB_DEFAULT_FORMATION_CHANNEL, on_msg, &RX));
+    ck_assert_ptr_nonnull(lcm_subscribe(lcm, "PHF_.*", on_msg, &RX));
     ck_assert_int_gt(pub_publish(lcm, &st, &p0, 1, err, sizeof err), 0);
     ck_assert_int_gt(pub_publish(lcm, &st, &p0, 2, err, sizeof err), 0);
     ck_assert_int_gt(pub_publish(lcm, &st, &p1, 3, err, sizeof err), 0);
     drain(lcm, &RX);
     for (j = 0; j < RX.n; j++) {
         phf_formation_path_t d;
+        if (strcmp(RX.m[j].channel, PUB_DEFAULT_FORMATION_CHANNEL) != 0) {
+            /* A new plan's first round goes out in page order, UAV 0 first
+             * (the start of the new path is what the formation needs first);
+             * its predecessor's repeat did not. */
+            if (j > 0 && !strcmp(RX.m[j - 1].channel, PUB_DEFAULT_FORMATION_CHANNEL)) {
+                phf_uav_path_t u;
+                ck_assert_int_eq(phf_uav_path_t_decode(RX.m[j].data, 0, RX.m[j].len, &u), RX.m[j].len);
+                ck_assert_int_eq(u.slot, formation_msgs == 2 ? 1 : 0);
+                if (formation_msgs == 2)
+                    ck_assert_int_ne(u.page, 0);
+                else
+                    ck_assert_int_eq(u.page, 0);
+                phf_uav_path_t_decode_cleanup(&u);
+            }
+            continue;
+        }
         ck_assert_int_eq(phf_formation_path_t_decode(RX.m[j].data, 0, RX.m[j].len, &d), RX.m[j].len);
-        ck_assert(d.seq == j);                                  /* seq runs on across plans */
-        ck_assert(d.plan_id == (j < 2 ? 100 : 101));            /* repeat, then new plan */
-        if (j == 2) {
+        ck_assert(d.seq == formation_msgs);                     /* seq runs on across plans */
+        ck_assert(d.plan_id == (formation_msgs < 2 ? 100 : 101));   /* repeat, then new plan */
+        if (formation_msgs == 2) {
             ck_assert_int_eq(d.n_segments, n_seg);
             ck_assert_close(d.segments[0].x[0], next.segment[0].p[0].x, 0);
         }
@@ -471,6 +519,152 @@ START_TEST(replan_from_pose_new_plan_id_on_the_wire)
 }
 END_TEST
 
+/* The page order: a rotation of the pages, the identity in round 0, and
+ * whatever contiguous run of a round's positions is lost in every round
+ * (the tail of a burst that overflows a buffer, its head while a receiver
+ * is busy), every page has arrived after 3 rounds when the run is at most
+ * half of the pages, after 5 when at most three quarters (doc/LCM.md).
+ * Exhaustive over 1 .. MAX_PAGES pages and every such run. */
+static int rounds_to_get_every_page(int n, int a, int w, int max_rounds)
+{
+    static int16_t order[PHF_UAV_PATH_T_MAX_PAGES];
+    int got[PHF_UAV_PATH_T_MAX_PAGES], left = n, r, q;
+    memset(got, 0, sizeof got);
+    for (r = 0; r < max_rounds; r++) {
+        pub_page_order((uint64_t)r, n, order);
+        for (q = 0; q < n; q++)
+            if ((q < a || q >= a + w) && !got[order[q]]) {
+                got[order[q]] = 1;
+                left--;
+            }
+        if (left == 0)
+            return r + 1;
+    }
+    return max_rounds + 1;
+}
+
+START_TEST(page_order_gets_every_page_through_a_systematic_loss)
+{
+    static int16_t order[PHF_UAV_PATH_T_MAX_PAGES];
+    int n, a, r, q, worst2 = 0, worst34 = 0;
+    for (n = 1; n <= PHF_UAV_PATH_T_MAX_PAGES; n++) {
+        for (r = 0; r < 20; r++) {   /* a permutation: every page once */
+            int seen_page[PHF_UAV_PATH_T_MAX_PAGES];
+            memset(seen_page, 0, sizeof seen_page);
+            pub_page_order((uint64_t)r, n, order);
+            for (q = 0; q < n; q++) {
+                ck_assert(order[q] >= 0 && order[q] < n && !seen_page[order[q]]);
+                seen_page[order[q]] = 1;
+                if (r == 0)
+                    ck_assert_int_eq(order[q], q);
+            }
+        }
+        for (a = 0; a + n / 2 <= n; a++) {
+            int k = rounds_to_get_every_page(n, a, n / 2, 10);
+            if (k > worst2)
+                worst2 = k;
+        }
+        for (a = 0; a + 3 * n / 4 <= n; a++) {
+            int k = rounds_to_get_every_page(n, a, 3 * n / 4, 10);
+            if (k > worst34)
+                worst34 = k;
+        }
+    }
+    ck_assert_int_eq(worst2, 3);
+    ck_assert_int_eq(worst34, 5);
+    /* The natural order (the old publisher's, every round) never gets the run's pages. */
+    ck_assert_int_eq(pub_page_start(0, 16), 0);
+    ck_assert_int_ne(pub_page_start(1, 16), 0);
+}
+END_TEST
+
+/* Pacing: with pace P bytes/s a round of B bytes takes (B - last message) / P
+ * at least; a signal (the wait function's nonzero) stops it part way;
+ * file:// and memq:// are never paced by the tool. */
+static int waits;
+static int count_waits(void *user, double seconds)
+{
+    struct timespec ts;
+    (void)user;
+    ts.tv_sec = 0;
+    ts.tv_nsec = (long)(seconds * 1e9);
+    nanosleep(&ts, NULL);
+    return ++waits >= 3;
+}
+
+START_TEST(pacing_spaces_the_messages_and_stops_on_a_signal)
+{
+    pub_plan p;
+    pub_state st;
+    char err[PUB_ERR_MAX];
+    lcm_t *lcm;
+    struct timespec t0, t1;
+    double elapsed, bytes = 0, last = 0, need;
+    int i, sent;
+    plan_truth(DT);
+    ck_assert_int_eq(pub_plan_from_result(&p, PHF_OK, &T.res, &T.sc.formation, DT, err, sizeof err), 0);
+    ck_assert_int_eq(pub_state_init(&st, PUB_DEFAULT_FORMATION_CHANNEL, PUB_DEFAULT_UAV_PREFIX), 0);
+    ck_assert(st.pace == 0);                         /* unpaced unless asked */
+    st.pace = 2e6;                                   /* 2 MB/s: ~350 kB take ~0.17 s */
+    lcm = lcm_create("memq://");
+    ck_assert_ptr_nonnull(lcm);
+    ck_assert_ptr_nonnull(lcm_subscribe(lcm, "PHF_.*", on_msg, &RX));
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    sent = pub_publish(lcm, &st, &p, 1, err, sizeof err);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    ck_assert_int_gt(sent, 40);
+    drain(lcm, &RX);
+    ck_assert_int_eq(RX.n, sent);
+    for (i = 0; i < RX.n; i++)
+        bytes += RX.m[i].len;
+    last = RX.m[RX.n - 1].len;
+    need = (bytes - last) / st.pace;
+    elapsed = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    ck_assert_msg(elapsed >= need - 1e-3 && elapsed < need + 0.5, "%g s for %g bytes at %g B/s", elapsed, bytes,
+                  st.pace);
+    rx_free(&RX);
+    /* A wait function that asks to stop on its third call: 3 messages went. */
+    st.wait = count_waits;
+    waits = 0;
+    ck_assert_int_eq(pub_publish(lcm, &st, &p, 2, err, sizeof err), PUB_INTERRUPTED);
+    drain(lcm, &RX);
+    ck_assert_int_eq(RX.n, 3);
+    rx_free(&RX);
+    ck_assert(!pub_url_paced("file:///tmp/x.lcmlog?mode=w") && !pub_url_paced("memq://"));
+    ck_assert(pub_url_paced("udpm://239.255.76.67:7667?ttl=0") && pub_url_paced("tcpq://127.0.0.1:7700"));
+    lcm_destroy(lcm);
+    pub_plan_free(&p);
+}
+END_TEST
+
+/* Every bound is checked before anything is published (UAV 0's pages used
+ * to go out before UAV 1's path was found over MAX_PAGES). */
+START_TEST(bounds_checked_before_anything_is_published)
+{
+    pub_plan p;
+    pub_state st;
+    char err[PUB_ERR_MAX];
+    lcm_t *lcm;
+    int n1;
+    plan_truth(DT);
+    ck_assert_int_eq(pub_plan_from_result(&p, PHF_OK, &T.res, &T.sc.formation, DT, err, sizeof err), 0);
+    ck_assert_int_eq(pub_state_init(&st, PUB_DEFAULT_FORMATION_CHANNEL, PUB_DEFAULT_UAV_PREFIX), 0);
+    lcm = lcm_create("memq://");
+    ck_assert_ptr_nonnull(lcm);
+    ck_assert_ptr_nonnull(lcm_subscribe(lcm, "PHF_.*", on_msg, &RX));
+    n1 = p.track[1].n;
+    p.track[1].n = PUB_MAX_TOTAL_SAMPLES + 1;        /* only the count: nothing reads the samples */
+    ck_assert_int_eq(pub_publish(lcm, &st, &p, 1, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "MAX_PAGES"));
+    drain(lcm, &RX);
+    ck_assert_int_eq(RX.n, 0);
+    ck_assert(st.seq_formation == 0 && st.seq_uav[0] == 0);
+    p.track[1].n = n1;
+    lcm_destroy(lcm);
+    pub_plan_free(&p);
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("lcm_pubsub");
@@ -481,6 +675,9 @@ static Suite *make_suite(void)
     tcase_add_test(tc, no_path_and_bounds_refused);
     tcase_add_test(tc, plan_file_reader_matches_result);
     tcase_add_test(tc, replan_from_pose_new_plan_id_on_the_wire);
+    tcase_add_test(tc, page_order_gets_every_page_through_a_systematic_loss);
+    tcase_add_test(tc, pacing_spaces_the_messages_and_stops_on_a_signal);
+    tcase_add_test(tc, bounds_checked_before_anything_is_published);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -123,7 +123,11 @@ def check_against_plan(msgs, doc, plan_id, rounds=1):
         assert [m.seq for m in pages] == list(range(len(pages)))      # no gap
         for r in range(rounds):
             got = []
-            for k, m in enumerate(pages[r * n_pages:(r + 1) * n_pages]):
+            this = pages[r * n_pages:(r + 1) * n_pages]
+            # Round r sends the pages in turn from page floor(frac(r g) n_pages) (g = 0.618...).
+            start = pages_start(r, n_pages)
+            assert [m.page for m in this] == [(start + q) % n_pages for q in range(n_pages)]
+            for k, m in enumerate(sorted(this, key=lambda m: m.page)):
                 assert (m.page, m.n_pages, m.first, m.n_total) == (k, n_pages, 128 * k, n)
                 assert m.plan_id == plan_id and m.slot == u["slot"] and list(m.offset) == u["offset"]
                 assert m.n_samples == len(m.samples) <= 128
@@ -135,6 +139,11 @@ def check_against_plan(msgs, doc, plan_id, rounds=1):
 
 
 T_STATUS = {"ok": 0, "infeasible": 1}
+
+
+def pages_start(r, n_pages):
+    """The first page of round r (doc/LCM.md, "Page order"): floor(frac(r g) n), in integers."""
+    return ((((r * 0x9E3779B97F4A7C15) & (2**64 - 1)) >> 32) * n_pages) >> 32
 
 
 def test_rigid_offsets_at_start_and_goal(T, tmp_path):
@@ -184,7 +193,7 @@ def test_bad_inputs_exit_2(tmp_path):
 VALUED = {"--plan": "name", "--url": "name", "--channel": "name", "--prefix": "name",
           "--pose-channel": "name", "--rate": "number", "--count": "number", "--duration": "number",
           "--dt": "number", "--seed": "number", "--plan-id": "number", "--budget": "number",
-          "--replans": "number"}
+          "--replans": "number", "--pace": "number"}
 
 
 def test_valued_options_are_those_of_help():
@@ -505,3 +514,89 @@ def test_replan_from_pose_inside_network_namespace(T, plan, tmp_path):
         s0 = pages[0].samples[0]
         assert math.isclose(s0.x, x + dx * math.cos(h) - dy * math.sin(h), abs_tol=1e-9)
         assert math.isclose(s0.y, y + dx * math.sin(h) + dy * math.cos(h), abs_tol=1e-9)
+
+
+SIX_SLOTS = [[0.5, 0.0], [-0.3, 0.4], [-0.3, -0.4], [-0.5, 0.1], [0.2, 0.3], [0.2, -0.3]]
+SIX_DT = 0.25     # s: 3882 samples, 31 pages per UAV, 187 messages (1.3 MB) a round
+
+
+@needs_netns
+@needs_logger
+@pytest.mark.skipif(lcm is None, reason="the Python `lcm` module (PyPI lcm) is needed to receive live")
+def test_six_uavs_small_dt_every_path_complete_over_udpm(T, tmp_path):
+    """The new user's loss, for real: six UAVs at dt 0.25 s, two rounds on
+    udpm inside the namespace, at the default pace.  Three receivers at
+    once: the listener (--complete), a receiver (the listener's Receiver
+    class) that writes every UAV's reassembled path, and lcm-logger.
+    Every UAV's path must be complete and equal, sample for sample, to
+    phf-plan's for the same scenario and dt; the logger must have every
+    message of both rounds.  The old publisher sent a round as one burst
+    (UAV after UAV, page after page): the receivers' buffers (LCM's queue
+    of 30 messages a subscription, the kernel's ~200 kB) overflowed at the
+    same place every round, so UAVs 3-5 never completed (and the logger
+    got about 30 of 187 messages)."""
+    sc = json.loads(SCENARIO.read_text())
+    sc["formation"]["slots"] = SIX_SLOTS
+    scen = tmp_path / "six.json"
+    scen.write_text(json.dumps(sc))
+    planned = tmp_path / "six_plan.json"
+    r = subprocess.run([str(PHF_PLAN), str(scen), "--dt", str(SIX_DT), "-o", str(planned), "-q"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(planned.read_text())
+    assert len(doc["uavs"]) == 6 and all(len(u["samples"]) > 30 * 128 for u in doc["uavs"])
+    log, out, dump, done = (tmp_path / n for n in ("six.lcmlog", "listener.txt", "paths.json", "done"))
+    receiver = tmp_path / "receive.py"
+    receiver.write_text(
+        "import importlib.util, json, os, sys, time\n"
+        "import lcm\n"
+        "spec = importlib.util.spec_from_file_location('lcm_listener', os.environ['LISTENER'])\n"
+        "L = importlib.util.module_from_spec(spec); spec.loader.exec_module(L)\n"
+        "T = L.load_types(os.environ['TYPES'])\n"
+        "lines = []\n"
+        "rx = L.Receiver(T, out=lines.append)\n"
+        "lc = lcm.LCM(os.environ['URL'])\n"
+        "lc.subscribe('PHF_.*', lambda c, d: rx.handle(c, d))\n"
+        "end = time.monotonic() + 40\n"
+        "while time.monotonic() < end and not os.path.exists(os.environ['DONE']):\n"
+        "    lc.handle_timeout(100)\n"
+        "while lc.handle_timeout(300) > 0:\n"      # what is still queued
+        "    pass\n"
+        "paths = {s: [p, [[x.t, x.x, x.y, x.heading, x.speed, x.turn_rate] for x in smp]]\n"
+        "         for s, (p, smp) in rx.paths.items()}\n"
+        "json.dump({'paths': paths, 'lost': rx.lost, 'silent': rx.silent, 'lines': lines,\n"
+        "           'formation_msgs': rx.formation_msgs}, open(os.environ['DUMP'], 'w'))\n")
+    script = (
+        '"$LOGGER" -q -f --lcm-url="$URL" "$LOG" & LOGGER_PID=$!\n'
+        '"$PY" "$LISTENER" --types "$TYPES" --url "$URL" --complete --timeout 40 > "$OUT" & LST=$!\n'
+        '"$PY" "$RECEIVER" & RCV=$!\n'
+        "sleep 1.5\n"
+        'timeout 60 "$PUB" "$SCEN" --url "$URL" --dt "$DT" --rate 2 --count 2 --plan-id 66 -q\n'
+        "sleep 0.5\n"
+        'touch "$DONE"\n'
+        "LST_RC=0; wait $LST || LST_RC=$?\n"
+        "wait $RCV\n"
+        "kill -INT $LOGGER_PID\nwait $LOGGER_PID || true\n"
+        'echo "listener exit $LST_RC"\n')
+    r = in_netns(script, _env(URL=UDPM_URL, LOG=str(log), OUT=str(out), PY=sys.executable, LISTENER=str(LISTENER),
+                              TYPES=str(TYPES_DIR), PUB=str(PUB), SCEN=str(scen), LOGGER=LCM_LOGGER,
+                              RECEIVER=str(receiver), DUMP=str(dump), DONE=str(done), DT=str(SIX_DT)),
+                 timeout=150)
+    got = json.loads(dump.read_text())
+    text = out.read_text()
+    msgs = [(c, m) for c, m in decode_log(T, log) if c.startswith("PHF_")]   # not LCM_SELF_TEST
+    per_round = 1 + sum(max(1, -(-len(u["samples"]) // 128)) for u in doc["uavs"])
+    report = (f"receiver: {sorted(got['paths'])} complete, lost {got['lost']}, silent {got['silent']}; "
+              f"logger {len(msgs)} of {2 * per_round} messages; listener:\n{text[-2000:]}")
+    # The receiver: every UAV's whole path, the plan's samples bit for bit.
+    assert sorted(got["paths"]) == [str(u["slot"]) for u in doc["uavs"]], report
+    for u in doc["uavs"]:
+        plan_id, samples = got["paths"][str(u["slot"])]
+        assert plan_id == 66 and samples == u["samples"], report
+    # The listener: six complete lines, nothing incomplete, exit 0.
+    for u in doc["uavs"]:
+        assert f"UAV {u['slot']} plan=66 complete samples={len(u['samples'])} " in text, report
+    assert "INCOMPLETE" not in text and "listener exit 0" in r.stdout, report
+    # lcm-logger: both rounds, every message (the pages of a round in the order of doc/LCM.md).
+    assert len(msgs) == 2 * per_round, report
+    check_against_plan(msgs, doc, 66, rounds=2)

@@ -367,39 +367,128 @@ void pub_uav_msg(const pub_plan *p, int slot, int page, int64_t utime, int64_t s
     m->samples = n > 0 ? t->s + first : NULL;
 }
 
+/* Round r starts each UAV's pages at page floor(frac(r g) n_pages), g the
+ * golden ratio's fraction 0.618...: in integers, the top 32 bits of
+ * r * 2^64 g (Fibonacci hashing) times n_pages / 2^32.  The starts of
+ * rounds 0, 1, 2, ... spread over the pages as evenly as a sequence can
+ * (three-gap theorem): after 3 rounds no arc of half the pages holds them
+ * all, after 5 none of three quarters (doc/LCM.md, "Page order"). */
+int pub_page_start(uint64_t round, int n_pages)
+{
+    uint64_t h = (round * 0x9E3779B97F4A7C15ULL) >> 32;
+    return n_pages > 0 ? (int)((h * (uint64_t)n_pages) >> 32) : 0;
+}
+
+void pub_page_order(uint64_t round, int n_pages, int16_t *order)
+{
+    int q, start = pub_page_start(round, n_pages);
+    for (q = 0; q < n_pages; q++)
+        order[q] = (int16_t)((start + q) % n_pages);
+}
+
+int pub_url_paced(const char *url)
+{
+    return url != NULL && strncmp(url, "file://", 7) != 0 && strncmp(url, "memq://", 7) != 0;
+}
+
+static double mono_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int default_wait(void *user, double seconds)
+{
+    struct timespec ts;
+    (void)user;
+    ts.tv_sec = (time_t)seconds;
+    ts.tv_nsec = (long)((seconds - (double)ts.tv_sec) * 1e9);
+    nanosleep(&ts, NULL);
+    return 0;
+}
+
+/* Waits until the next message may go; 0, or PUB_INTERRUPTED. */
+static int pace_wait(pub_state *s)
+{
+    double now;
+    if (!(s->pace > 0))
+        return 0;
+    now = mono_now();
+    if (s->next_send < now)
+        s->next_send = now;              /* idle time saves no credit: no burst */
+    while (now < s->next_send) {
+        double d = s->next_send - now;
+        if (d > 0.1)
+            d = 0.1;                     /* stay responsive (signals, poses) */
+        if ((s->wait ? s->wait : default_wait)(s->wait_user, d) != 0)
+            return PUB_INTERRUPTED;
+        now = mono_now();
+    }
+    return 0;
+}
+
+/* Sends n bytes on a channel, paced; 0, -1 (LCM error) or PUB_INTERRUPTED. */
+static int send_paced(lcm_t *lcm, pub_state *s, const char *channel, const uint8_t *buf, int n, char *err,
+                      size_t errcap)
+{
+    int rc = pace_wait(s);
+    if (rc != 0)
+        return rc;
+    if (lcm_publish(lcm, channel, buf, (unsigned int)n) != 0) {
+        snprintf(err, errcap, "lcm_publish(%s) failed", channel);
+        return -1;
+    }
+    if (s->pace > 0)
+        s->next_send += (double)n / s->pace;
+    return 0;
+}
+
 int pub_publish(lcm_t *lcm, pub_state *s, const pub_plan *p, int64_t utime, char *err, size_t errcap)
 {
     static const char enc_fail[] = "encoding failed (message over its MAX_ENCODED_SIZE)";
     uint8_t fbuf[PHF_FORMATION_PATH_T_MAX_ENCODED_SIZE];
     uint8_t ubuf[PHF_UAV_PATH_T_MAX_ENCODED_SIZE];
+    int16_t order[PUB_MAX_SLOTS][PHF_UAV_PATH_T_MAX_PAGES];
+    int pages[PUB_MAX_SLOTS];
     phf_formation_path_t fm;
-    int i, page, n, sent = 0;
+    int i, j, q, n, rc, max_pages = 0, sent = 0;
+    uint64_t round;
     if (p->n_segments > PHF_FORMATION_PATH_T_MAX_SEGMENTS || p->n_slots < 1 || p->n_slots > PUB_MAX_SLOTS)
         return fail(err, errcap, "plan over the bounds of formation_path_t");
+    round = (s->plan_rounds > 0 && s->plan_id == p->plan_id) ? s->plan_rounds : 0;
+    for (i = 0; i < p->n_slots; i++) {    /* every bound before anything goes out */
+        pages[i] = pub_n_pages(p->track[i].n);
+        if (pages[i] > PHF_UAV_PATH_T_MAX_PAGES)
+            return fail(err, errcap, "UAV path over uav_path_t.MAX_PAGES pages");
+        if (pages[i] > max_pages)
+            max_pages = pages[i];
+        pub_page_order(round, pages[i], order[i]);
+    }
     pub_formation_msg(p, utime, s->seq_formation, &fm);
     n = phf_formation_path_t_encode(fbuf, 0, (int)sizeof fbuf, &fm);
     if (n < 0)
         return fail(err, errcap, enc_fail);
-    if (lcm_publish(lcm, s->formation, fbuf, (unsigned int)n) != 0) {
-        snprintf(err, errcap, "lcm_publish(%s) failed", s->formation);
-        return -1;
-    }
+    s->plan_id = p->plan_id;
+    s->plan_rounds = round + 1;
+    rc = send_paced(lcm, s, s->formation, fbuf, n, err, errcap);
+    if (rc != 0)
+        return rc;
     s->seq_formation++;
     sent++;
-    for (i = 0; i < p->n_slots; i++) {
-        int pages = pub_n_pages(p->track[i].n);
-        if (pages > PHF_UAV_PATH_T_MAX_PAGES)
-            return fail(err, errcap, "UAV path over uav_path_t.MAX_PAGES pages");
-        for (page = 0; page < pages; page++) {
+    for (q = 0; q < max_pages; q++) {
+        for (j = 0; j < p->n_slots; j++) {
             phf_uav_path_t um;
-            pub_uav_msg(p, i, page, utime, s->seq_uav[i], &um);
+            i = (int)((j + round) % (uint64_t)p->n_slots);   /* the first UAV turns per round */
+            if (q >= pages[i])
+                continue;
+            pub_uav_msg(p, i, order[i][q], utime, s->seq_uav[i], &um);
             n = phf_uav_path_t_encode(ubuf, 0, (int)sizeof ubuf, &um);
             if (n < 0)
                 return fail(err, errcap, enc_fail);
-            if (lcm_publish(lcm, s->uav[i], ubuf, (unsigned int)n) != 0) {
-                snprintf(err, errcap, "lcm_publish(%s) failed", s->uav[i]);
-                return -1;
-            }
+            rc = send_paced(lcm, s, s->uav[i], ubuf, n, err, errcap);
+            if (rc != 0)
+                return rc;
             s->seq_uav[i]++;
             sent++;
         }

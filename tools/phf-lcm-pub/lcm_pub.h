@@ -46,13 +46,30 @@ typedef struct pub_plan {
     pub_track track[PUB_MAX_SLOTS];
 } pub_plan;
 
-/* Channels and their sequence numbers (the next seq to send on each). */
+/* Default pace of a publication on a network URL: kB (1000 bytes) of
+ * encoded messages a second (doc/LCM.md, "Pacing"). */
+#define PUB_DEFAULT_PACE_KB 1000.0
+
+/* Waits about `seconds` (handling LCM traffic if it likes); nonzero: stop
+ * publishing (a signal). */
+typedef int (*pub_wait_fn)(void *user, double seconds);
+
+/* Channels, their sequence numbers (the next seq to send on each) and the
+ * pacing of the messages. */
 typedef struct pub_state {
     char formation[PUB_CHANNEL_MAX];
     char uav[PUB_MAX_SLOTS][PUB_CHANNEL_MAX];
     int64_t seq_formation;
     int64_t seq_uav[PUB_MAX_SLOTS];
+    int64_t plan_id;          /* of the last round published, and */
+    uint64_t plan_rounds;     /* its rounds so far (0: none yet): choose the page order */
+    double pace;              /* bytes a second of encoded messages; 0: unpaced */
+    double next_send;         /* CLOCK_MONOTONIC s before which the next message waits */
+    pub_wait_fn wait;         /* NULL: nanosleep */
+    void *wait_user;
 } pub_state;
+
+#define PUB_INTERRUPTED (-2)  /* pub_publish: the wait function asked to stop */
 
 /* Fills p (zeroed first; free with pub_plan_free) from a phf_plan() call
  * that returned st with result r (r unused unless st == PHF_OK): status,
@@ -69,7 +86,8 @@ int pub_plan_from_json(pub_plan *p, const char *text, size_t len, char *err, siz
 
 void pub_plan_free(pub_plan *p);
 
-/* Channel names: formation on `formation`, UAV i on <prefix><i>; every seq 0.
+/* Channel names: formation on `formation`, UAV i on <prefix><i>; every seq 0;
+ * unpaced (set pace, and wait if wanted, afterwards).
  * 0, or -1 when a name is too long. */
 int pub_state_init(pub_state *s, const char *formation, const char *prefix);
 
@@ -80,10 +98,28 @@ int pub_n_pages(int n_samples);
 void pub_formation_msg(const pub_plan *p, int64_t utime, int64_t seq, phf_formation_path_t *m);
 void pub_uav_msg(const pub_plan *p, int slot, int page, int64_t utime, int64_t seq, phf_uav_path_t *m);
 
-/* Publishes the formation path and every page of every UAV's path with
- * publication time utime (us), advancing the sequence numbers.  Returns
- * the number of messages published, or -1 with a message. */
+/* The page order of round `round` (of the same plan_id, 0 first) for
+ * a UAV path of n_pages pages: order[q] is the page sent q-th, the pages
+ * in turn from pub_page_start(round, n_pages) (0 in round 0), so that a
+ * loss that hits the same places of every round hits other pages. */
+int pub_page_start(uint64_t round, int n_pages);
+void pub_page_order(uint64_t round, int n_pages, int16_t *order);
+
+/* Publishes one round: the formation path, then every page of every UAV's
+ * path interleaved across the UAVs (the q-th page of each UAV before the
+ * (q+1)-th of any; which UAV goes first turns with the round) in the order
+ * of pub_page_order() (the round counted from the last change of plan_id:
+ * a new plan goes out in page order first); all with publication time
+ * utime (us), advancing
+ * the sequence numbers.  With s->pace > 0, message m + 1 waits until
+ * (bytes of m) / pace seconds after m went.  Checks every bound before
+ * publishing anything.  Returns the number of messages published, -1 with
+ * a message, or PUB_INTERRUPTED (part of the round published). */
 int pub_publish(lcm_t *lcm, pub_state *s, const pub_plan *p, int64_t utime, char *err, size_t errcap);
+
+/* Whether a URL's transport needs pacing: not file:// or memq:// (no
+ * receiver buffer to overflow). */
+int pub_url_paced(const char *url);
 
 /* Plans sc again from `pose` (the start replaced, heading included) to the
  * same goal, with prev's waypoints as warm start (when prev has a path)

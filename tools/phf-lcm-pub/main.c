@@ -27,7 +27,7 @@
 static const char usage_text[] =
     "usage: phf-lcm-pub (SCENARIO.json | --plan PLAN.json) [--url URL] [--rate HZ]\n"
     "                   [--count N] [--duration SECONDS] [--channel NAME] [--prefix PREFIX]\n"
-    "                   [--dt SECONDS] [--seed N] [--plan-id N] [--quiet]\n"
+    "                   [--dt SECONDS] [--seed N] [--plan-id N] [--pace KB_PER_S] [--quiet]\n"
     "                   [--replan [--pose-channel NAME] [--budget EVALS] [--replans N]]\n"
     "\n"
     "Publishes a formation's reference paths on LCM: the centre path\n"
@@ -46,6 +46,10 @@ static const char usage_text[] =
     "  --seed N              override planner.seed\n"
     "  --plan-id N           plan_id of the first plan (default: its time in us since\n"
     "                        the epoch); every replan adds 1\n"
+    "  --pace KB_PER_S       send at most this many kB (1000 bytes) of messages a\n"
+    "                        second, one message at a time, so that a receiver's\n"
+    "                        buffers do not overflow (default 1000; 0: unpaced;\n"
+    "                        file:// and memq:// URLs are never paced)\n"
     "  --replan              listen for phf.formation_pose_t on --pose-channel (default\n"
     "                        PHF_POSE) and plan again from each pose (needs a scenario)\n"
     "  --budget EVALS        fitness evaluations per stage of a replan (default 2000)\n"
@@ -60,7 +64,7 @@ static const char usage_text[] =
 
 typedef struct options {
     const char *scenario, *plan, *url, *channel, *prefix, *pose_channel;
-    double rate, duration, dt;
+    double rate, duration, dt, pace;
     long count, budget, replans;
     int have_seed, have_plan_id, replan, quiet;
     unsigned long long seed;
@@ -108,11 +112,12 @@ static int parse_args(int argc, char **argv, options *o)
 {
     static const char *const valued[] = {"--plan", "--url", "--rate", "--count", "--duration", "--channel",
                                          "--prefix", "--dt", "--seed", "--plan-id", "--pose-channel",
-                                         "--budget", "--replans"};
+                                         "--budget", "--replans", "--pace"};
     char msg[CLI_ERR_MAX];
     int i, k;
     memset(o, 0, sizeof *o);
     o->dt = 1.0;
+    o->pace = PUB_DEFAULT_PACE_KB;
     o->budget = 2000;
     o->channel = PUB_DEFAULT_FORMATION_CHANNEL;
     o->prefix = PUB_DEFAULT_UAV_PREFIX;
@@ -178,6 +183,9 @@ static int parse_args(int argc, char **argv, options *o)
                 return input_error(msg);
         } else if (!strcmp(a, "--duration")) {
             if (parse_double(val, 0.0, 1e9, &o->duration) != 0)
+                return input_error(msg);
+        } else if (!strcmp(a, "--pace")) {
+            if (parse_double(val, 0.0, 1e9, &o->pace) != 0)
                 return input_error(msg);
         } else if (!strcmp(a, "--dt")) {
             if (parse_double(val, 1e-3, 1e6, &o->dt) != 0)
@@ -381,7 +389,10 @@ static int replan(planner *pl, const options *o, pose_inbox *box, pub_plan *p)
 static int publish_round(lcm_t *lcm, pub_state *s, const pub_plan *p, long *rounds)
 {
     char err[PUB_ERR_MAX];
-    if (pub_publish(lcm, s, p, pub_utime_now(), err, sizeof err) < 0) {
+    int rc = pub_publish(lcm, s, p, pub_utime_now(), err, sizeof err);
+    if (rc == PUB_INTERRUPTED)
+        return 0;            /* a signal during a paced round: stop, the round not counted */
+    if (rc < 0) {
         fprintf(stderr, "phf-lcm-pub: %s\n", err);
         return EXIT_LCM;
     }
@@ -389,16 +400,16 @@ static int publish_round(lcm_t *lcm, pub_state *s, const pub_plan *p, long *roun
     return 0;
 }
 
-/* Waits up to `seconds`, handling LCM traffic when subscribed. */
+/* Waits up to `seconds` (at most 100 ms), handling LCM traffic when subscribed. */
 static int wait_for(lcm_t *lcm, int subscribed, double seconds)
 {
-    int ms = (int)ceil(seconds * 1000.0);
+    double ms = ceil(seconds * 1000.0);
     if (ms < 1)
         ms = 1;
     if (ms > 100)
         ms = 100;            /* stay responsive to signals and deadlines */
     if (subscribed)
-        return lcm_handle_timeout(lcm, ms) < 0 ? -1 : 0;
+        return lcm_handle_timeout(lcm, (int)ms) < 0 ? -1 : 0;
     {
         struct timespec ts;
         ts.tv_sec = 0;
@@ -408,9 +419,31 @@ static int wait_for(lcm_t *lcm, int subscribed, double seconds)
     return 0;
 }
 
+/* The pacing's wait (pub_state.wait): poses keep arriving during a paced
+ * round; a signal stops the round. */
+typedef struct pace_ctx {
+    lcm_t *lcm;
+    int subscribed;
+} pace_ctx;
+
+static int pace_wait(void *user, double seconds)
+{
+    const pace_ctx *c = (const pace_ctx *)user;
+    struct timespec ts;
+    if (stop_requested)
+        return 1;
+    if (c->subscribed && lcm_handle_timeout(c->lcm, (int)ceil(seconds * 1000.0)) >= 0)
+        return stop_requested != 0;
+    ts.tv_sec = (time_t)seconds;
+    ts.tv_nsec = (long)((seconds - (double)ts.tv_sec) * 1e9);
+    nanosleep(&ts, NULL);
+    return stop_requested != 0;
+}
+
 static int run(const options *o, lcm_t *lcm, pub_state *s, pub_plan *p, planner *pl)
 {
     pose_inbox box;
+    pace_ctx pc;
     double t0 = now_mono(), period = o->rate > 0 ? 1.0 / o->rate : 0.0, next_pub = t0 + period;
     long rounds = 0, replans = 0;
     int rc;
@@ -419,6 +452,11 @@ static int run(const options *o, lcm_t *lcm, pub_state *s, pub_plan *p, planner 
         fprintf(stderr, "phf-lcm-pub: cannot subscribe to %s\n", o->pose_channel);
         return EXIT_LCM;
     }
+    pc.lcm = lcm;
+    pc.subscribed = o->replan;
+    s->pace = pub_url_paced(o->url) ? 1000.0 * o->pace : 0.0;
+    s->wait = pace_wait;
+    s->wait_user = &pc;
     rc = publish_round(lcm, s, p, &rounds);
     while (rc == 0 && !stop_requested) {
         double now = now_mono();
