@@ -374,6 +374,53 @@ def test_listener_log_with_a_truncated_last_event(T, tmp_path, cut):
     assert r.returncode == 1 and "bad sync word" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.parametrize("edit,where", [
+    ("empty0", "uavs[0].samples: 0 sample(s), but the plan has"),      # the new user's file
+    ("empty1", "uavs[1].samples: 0 sample(s), but the plan has"),
+    ("one1", "uavs[1].samples: 1 sample(s)"),
+    ("short2", "uavs[2].samples: 970 samples, uavs[0] has 971"),
+    ("shift1", "uavs[1].samples: sample 5 at t = "),
+    ("t0", "uavs[0].samples: the first sample's t must be 0"),
+    ("no_segments", "uavs[0].samples: samples, but no segments"),
+])
+def test_plan_file_inconsistent_samples_refused(plan, tmp_path, edit, where):
+    """A phf-plan/1 file with a path in which a UAV has no samples (or other
+    samples than the others) was published as an "ok" plan, that UAV with
+    an empty path (and dt and V_f 0 when it was UAV 0).  phf-plan never
+    writes such a file (empty samples only without a path): refused, exit
+    2, nothing published."""
+    _, doc = plan
+    doc = json.loads(json.dumps(doc))
+    u = doc["uavs"]
+    if edit.startswith("empty"):
+        u[int(edit[-1])]["samples"] = []
+    elif edit == "one1":
+        u[1]["samples"] = u[1]["samples"][:1]
+    elif edit == "short2":
+        u[2]["samples"] = u[2]["samples"][:-1]
+    elif edit == "shift1":
+        u[1]["samples"][5][0] += 0.25
+    elif edit == "t0":
+        for x in u:
+            x["samples"][0][0] = 0.5
+    else:
+        doc["segments"] = []
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(doc))
+    log = tmp_path / "x.lcmlog"
+    r = run_pub("--plan", bad, "--url", f"file://{log}?mode=w")
+    assert r.returncode == 2, r.stderr
+    assert where in r.stderr, r.stderr
+    assert not log.exists()
+    # Without a path (no segments) and without samples: a no-path plan, published.
+    if edit == "no_segments":
+        for x in u:
+            x["samples"] = []
+        bad.write_text(json.dumps(doc))
+        r = run_pub("--plan", bad, "--url", f"file://{log}?mode=w")
+        assert r.returncode == 0 and "(no path)" in r.stderr, r.stderr
+
+
 ARM_GCC = shutil.which("arm-none-eabi-gcc")
 GEN_C_DIR = TYPES_DIR.parent
 

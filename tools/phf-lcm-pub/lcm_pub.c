@@ -256,6 +256,53 @@ static int read_uavs(jreader *rd, const cJSON *arr, pub_plan *p)
     return 0;
 }
 
+/* What phf-plan writes and the messages need: with a path, every UAV's
+ * samples from start to goal (at least 2), all UAVs at the same times
+ * t = 1000 s / V_f from t = 0 on, increasing (dt and V_f are read off UAV
+ * 0); without a path (no segments), no samples.  An "ok" plan in which a
+ * UAV had no samples was published as it was (found by a new user with
+ * an edited file): now refused. */
+static int check_tracks(jreader *rd, const pub_plan *p)
+{
+    const pub_track *t0 = &p->track[0];
+    char path[64], what[160];
+    int i, k;
+    for (i = 0; i < p->n_slots; i++) {
+        const pub_track *t = &p->track[i];
+        snprintf(path, sizeof path, "uavs[%d].samples", i);
+        if (p->n_segments == 0) {
+            if (t->n != 0)
+                return jfail(rd, path, "samples, but no segments (a plan without a path has no samples)");
+            continue;
+        }
+        if (t->n < 2) {
+            snprintf(what, sizeof what, "%d sample(s), but the plan has %d segment(s): every UAV needs its "
+                     "samples from start to goal (at least 2; phf-plan writes them all)", t->n, p->n_segments);
+            return jfail(rd, path, what);
+        }
+        if (t->n != t0->n) {
+            snprintf(what, sizeof what, "%d samples, uavs[0] has %d (every UAV is sampled at the same times)",
+                     t->n, t0->n);
+            return jfail(rd, path, what);
+        }
+        if (t->s[0].t != 0.0)
+            return jfail(rd, path, "the first sample's t must be 0 (the start)");
+        for (k = 1; k < t->n; k++) {
+            double a = t->s[k].t, b = t0->s[k].t;
+            if (!(a > t->s[k - 1].t)) {
+                snprintf(what, sizeof what, "t must increase (sample %d)", k);
+                return jfail(rd, path, what);
+            }
+            if (fabs(a - b) > 1e-9 * fabs(b)) {
+                snprintf(what, sizeof what, "sample %d at t = %.17g, uavs[0]'s at %.17g (every UAV is sampled "
+                         "at the same times)", k, a, b);
+                return jfail(rd, path, what);
+            }
+        }
+    }
+    return 0;
+}
+
 int pub_plan_from_json(pub_plan *p, const char *text, size_t len, char *err, size_t errcap)
 {
     jreader rd;
@@ -292,6 +339,8 @@ int pub_plan_from_json(pub_plan *p, const char *text, size_t len, char *err, siz
         goto done;
     if (p->n_segments == 0)
         p->status = PHF_FORMATION_PATH_T_STATUS_NO_PATH;
+    if (check_tracks(&rd, p) != 0)
+        goto done;
     t0 = &p->track[0];
     if (t0->n >= 2)
         p->dt = t0->s[1].t - t0->s[0].t;
