@@ -36,6 +36,7 @@ TYPES_DIR = Path(os.environ.get("PHF_LCM_PYTHONPATH") or REPO / "build" / "gen" 
 SCENARIO = REPO / "examples" / "scenarios" / "paper-pose1.json"
 LISTENER = REPO / "examples" / "lcm_listener.py"
 LCM_LOGGER = shutil.which("lcm-logger", path="/usr/bin") or shutil.which("lcm-logger")
+GEN_C_DIR = TYPES_DIR.parent
 UDPM_URL = "udpm://239.255.76.67:7667?ttl=0"
 
 if not PUB.exists() or not (TYPES_DIR / "phf_lcm").is_dir():
@@ -421,8 +422,83 @@ def test_plan_file_inconsistent_samples_refused(plan, tmp_path, edit, where):
         assert r.returncode == 0 and "(no path)" in r.stderr, r.stderr
 
 
+# ---- Fingerprints: doc/LCM.md's table, lcm-gen's rule, the generated code -------
+PRIMITIVE = {"int8_t", "int16_t", "int32_t", "int64_t", "byte", "float", "double", "string", "boolean"}
+
+
+def _lcm_members(text):
+    """(type, name, [dimension]) of a struct's members (constants left out)."""
+    text = re.sub(r"//[^\n]*", "", text)
+    members = []
+    for decl in text[text.index("{") + 1:text.rindex("}")].split(";"):
+        decl = decl.strip()
+        if decl and not decl.startswith("const"):
+            typ, name, dims = re.match(r"(\w+)\s+(\w+)\s*((?:\[[^\]]+\]\s*)*)$", decl).groups()
+            members.append((typ, name, [d.strip() for d in re.findall(r"\[([^\]]+)\]", dims)]))
+    return members
+
+
+def _hash_update(v, c):
+    """lcm-gen: v = ((v << 8) ^ (v >> 55)) + c on a signed int64 (>> arithmetic)."""
+    v = (((v << 8) ^ (v >> 55)) + c) % 2**64
+    return v - 2**64 if v >= 2**63 else v
+
+
+def _hash_string(v, s):
+    v = _hash_update(v, len(s))
+    for ch in s:
+        v = _hash_update(v, ord(ch))
+    return v
+
+
+def _base_hash(members):
+    v = 0x12345678
+    for typ, name, dims in members:
+        v = _hash_string(v, name)
+        if typ in PRIMITIVE:
+            v = _hash_string(v, typ)
+        v = _hash_update(v, len(dims))
+        for d in dims:
+            v = _hash_update(v, 0 if d.isdigit() else 1)     # LCM_CONST 0, LCM_VAR 1
+            v = _hash_string(v, d)
+    return v % 2**64
+
+
+def _fingerprint(types, name, parents=()):
+    if name in parents:
+        return 0
+    h = _base_hash(types[name])
+    for typ, _, _ in types[name]:
+        if typ not in PRIMITIVE:
+            h += _fingerprint(types, typ, parents + (name,))
+    h %= 2**64
+    return ((h << 1) + (h >> 63)) % 2**64
+
+
+def test_doc_fingerprints_are_the_generated_ones(T, tmp_path):
+    """doc/LCM.md's table of base hashes and wire fingerprints: recomputed
+    here from lcm/phf/*.lcm by lcm-gen's rule, equal to the generated
+    Python's _get_packed_fingerprint(), the generated C's constant, and the
+    first 8 bytes of what the publisher sends."""
+    doc = (REPO / "doc" / "LCM.md").read_text()
+    rows = re.findall(r"^\| `phf\.(\w+)` \| `0x([0-9a-f]{16})` \| `0x([0-9a-f]{16})` \|", doc, re.M)
+    types = {p.stem: _lcm_members(p.read_text()) for p in (REPO / "lcm" / "phf").glob("*.lcm")}
+    assert sorted(n for n, _, _ in rows) == sorted(types)
+    for name, base, wire in rows:
+        base, wire = int(base, 16), int(wire, 16)
+        assert _base_hash(types[name]) == base, name
+        assert _fingerprint(types, name) == wire, name
+        assert getattr(T, name)._get_packed_fingerprint() == wire.to_bytes(8, "big"), name
+        c = (GEN_C_DIR / f"phf_{name}.c").read_text()
+        assert f"(uint64_t)0x{base:016x}LL" in c, name
+    fp = {name: int(wire, 16).to_bytes(8, "big") for name, _, wire in rows}
+    log = tmp_path / "a.lcmlog"
+    assert run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "-q").returncode == 0
+    for _, _, c, d in L.read_log(log):
+        assert d[:8] == fp["formation_path_t" if c == "PHF_FORMATION" else "uav_path_t"]
+
+
 ARM_GCC = shutil.which("arm-none-eabi-gcc")
-GEN_C_DIR = TYPES_DIR.parent
 
 
 @pytest.mark.skipif(ARM_GCC is None, reason="arm-none-eabi-gcc not installed")
