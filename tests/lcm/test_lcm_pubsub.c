@@ -582,14 +582,12 @@ END_TEST
  * at least; a signal (the wait function's nonzero) stops it part way;
  * file:// and memq:// are never paced by the tool. */
 static int waits;
-static int count_waits(void *user, double seconds)
+static int stop_at_once(void *user, double seconds)
 {
-    struct timespec ts;
     (void)user;
-    ts.tv_sec = 0;
-    ts.tv_nsec = (long)(seconds * 1e9);
-    nanosleep(&ts, NULL);
-    return ++waits >= 3;
+    (void)seconds;
+    waits++;
+    return 1;
 }
 
 START_TEST(pacing_spaces_the_messages_and_stops_on_a_signal)
@@ -623,12 +621,22 @@ START_TEST(pacing_spaces_the_messages_and_stops_on_a_signal)
     ck_assert_msg(elapsed >= need - 1e-3 && elapsed < need + 0.5, "%g s for %g bytes at %g B/s", elapsed, bytes,
                   st.pace);
     rx_free(&RX);
-    /* A wait function that asks to stop on its third call: 3 messages went. */
-    st.wait = count_waits;
+    /* At 1 byte/s the second message must wait: a wait function that asks
+     * to stop lets the formation message alone go; unpaced, the next round
+     * goes out whole. */
+    st.pace = 1.0;
+    st.wait = stop_at_once;
     waits = 0;
     ck_assert_int_eq(pub_publish(lcm, &st, &p, 2, err, sizeof err), PUB_INTERRUPTED);
     drain(lcm, &RX);
-    ck_assert_int_eq(RX.n, 3);
+    ck_assert_int_eq(waits, 1);
+    ck_assert_int_eq(RX.n, 1);
+    ck_assert_str_eq(RX.m[0].channel, PUB_DEFAULT_FORMATION_CHANNEL);
+    rx_free(&RX);
+    st.pace = 0;
+    ck_assert_int_eq(pub_publish(lcm, &st, &p, 3, err, sizeof err), sent);
+    drain(lcm, &RX);
+    ck_assert_int_eq(RX.n, sent);
     rx_free(&RX);
     ck_assert(!pub_url_paced("file:///tmp/x.lcmlog?mode=w") && !pub_url_paced("memq://"));
     ck_assert(pub_url_paced("udpm://239.255.76.67:7667?ttl=0") && pub_url_paced("tcpq://127.0.0.1:7700"));
