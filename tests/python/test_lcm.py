@@ -20,6 +20,7 @@ import os
 import re
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -35,6 +36,7 @@ TYPES_DIR = Path(os.environ.get("PHF_LCM_PYTHONPATH") or REPO / "build" / "gen" 
 SCENARIO = REPO / "examples" / "scenarios" / "paper-pose1.json"
 LISTENER = REPO / "examples" / "lcm_listener.py"
 LCM_LOGGER = shutil.which("lcm-logger", path="/usr/bin") or shutil.which("lcm-logger")
+GEN_C_DIR = TYPES_DIR.parent
 UDPM_URL = "udpm://239.255.76.67:7667?ttl=0"
 
 if not PUB.exists() or not (TYPES_DIR / "phf_lcm").is_dir():
@@ -122,7 +124,11 @@ def check_against_plan(msgs, doc, plan_id, rounds=1):
         assert [m.seq for m in pages] == list(range(len(pages)))      # no gap
         for r in range(rounds):
             got = []
-            for k, m in enumerate(pages[r * n_pages:(r + 1) * n_pages]):
+            this = pages[r * n_pages:(r + 1) * n_pages]
+            # Round r sends the pages in turn from page floor(frac(r g) n_pages) (g = 0.618...).
+            start = pages_start(r, n_pages)
+            assert [m.page for m in this] == [(start + q) % n_pages for q in range(n_pages)]
+            for k, m in enumerate(sorted(this, key=lambda m: m.page)):
                 assert (m.page, m.n_pages, m.first, m.n_total) == (k, n_pages, 128 * k, n)
                 assert m.plan_id == plan_id and m.slot == u["slot"] and list(m.offset) == u["offset"]
                 assert m.n_samples == len(m.samples) <= 128
@@ -134,6 +140,11 @@ def check_against_plan(msgs, doc, plan_id, rounds=1):
 
 
 T_STATUS = {"ok": 0, "infeasible": 1}
+
+
+def pages_start(r, n_pages):
+    """The first page of round r (doc/LCM.md, "Page order"): floor(frac(r g) n), in integers."""
+    return ((((r * 0x9E3779B97F4A7C15) & (2**64 - 1)) >> 32) * n_pages) >> 32
 
 
 def test_rigid_offsets_at_start_and_goal(T, tmp_path):
@@ -183,7 +194,7 @@ def test_bad_inputs_exit_2(tmp_path):
 VALUED = {"--plan": "name", "--url": "name", "--channel": "name", "--prefix": "name",
           "--pose-channel": "name", "--rate": "number", "--count": "number", "--duration": "number",
           "--dt": "number", "--seed": "number", "--plan-id": "number", "--budget": "number",
-          "--replans": "number"}
+          "--replans": "number", "--pace": "number"}
 
 
 def test_valued_options_are_those_of_help():
@@ -298,8 +309,196 @@ def test_rate_repeats_and_loss_detection(T, tmp_path):
     assert rx.paths[1][0] == 8 and len(rx.paths[1][1]) == len(rx.paths[0][1])
 
 
+def test_listener_reports_a_channel_that_lost_everything(T, tmp_path):
+    """A UAV channel of which nothing arrives has no seq gap to show: the
+    listener used to print no LOST line at all for it (UAVs 4 and 5 of a
+    new user's six).  Now each round without a message on a slot's channel
+    is reported, and the UAVs left without their path at the end."""
+    log = tmp_path / "rate.lcmlog"
+    r = run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "--rate", "20", "--count", "3", "--plan-id", "8", "-q")
+    assert r.returncode == 0, r.stderr
+    events = list(L.read_log(log))
+    lines = []
+    rx = L.Receiver(T, out=lines.append)
+    for _, _, c, d in events:
+        if c != "PHF_UAV_2":
+            rx.handle(c, d)
+    assert [ln for ln in lines if ln.startswith("LOST")] == [
+        "LOST PHF_UAV_2 everything since formation seq 0 (no message for a whole round)",
+        "LOST PHF_UAV_2 everything since formation seq 1 (no message for a whole round)"]
+    assert rx.silent == {"PHF_UAV_2": 2} and rx.lost == {}
+    assert rx.missing() == [(2, 8, 0, None)]
+    # The same from the command line, with --complete: exit 1 and the UAV named.
+    cut = tmp_path / "cut.lcmlog"
+    with open(cut, "wb") as f:
+        for num, ts, c, d in events:
+            if c != "PHF_UAV_2":
+                f.write(struct.pack(">IqqiI", L.LOG_SYNC, num, ts, len(c), len(d)) + c.encode() + d)
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(cut), "--complete"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1, r.stderr
+    assert "INCOMPLETE UAV 2 plan=8: 0 of ? pages" in r.stdout
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(log), "--complete"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and r.stdout.count(" complete samples=") == 3 and "INCOMPLETE" not in r.stdout
+
+
+@pytest.mark.parametrize("cut", [1, 20, 27, 40, 500])
+def test_listener_log_with_a_truncated_last_event(T, tmp_path, cut):
+    """An lcm-logger killed while writing leaves a partial last event: the
+    listener warns and keeps every event before it (it died with a
+    traceback).  cut: bytes of the last event left (header is 28)."""
+    log = tmp_path / "a.lcmlog"
+    r = run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "--plan-id", "3", "-q")
+    assert r.returncode == 0, r.stderr
+    events = list(L.read_log(log))
+    data = log.read_bytes()
+    last = events[-1]
+    last_size = 28 + len(last[2]) + len(last[3])
+    assert cut < last_size
+    short = tmp_path / "short.lcmlog"
+    short.write_bytes(data[:len(data) - last_size + cut])
+    warned = []
+    assert list(L.read_log(short, warn=warned.append)) == events[:-1]
+    assert len(warned) == 1 and "a killed logger?" in warned[0] and f"{len(events) - 1} event(s) read" in warned[0]
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(short)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr and "warning:" in r.stderr and "partial one ignored" in r.stderr
+    assert r.stdout.count(" complete samples=") == 2             # UAVs 0 and 1; UAV 2 lacks its last page
+    assert "INCOMPLETE UAV 2 plan=3" in r.stdout
+    # A bad sync word is an error, not a traceback either.
+    bad = tmp_path / "bad.lcmlog"
+    bad.write_bytes(b"\0" * 40)
+    r = subprocess.run([sys.executable, str(LISTENER), "--types", str(TYPES_DIR), "--log", str(bad)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "bad sync word" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("edit,where", [
+    ("empty0", "uavs[0].samples: 0 sample(s), but the plan has"),      # the new user's file
+    ("empty1", "uavs[1].samples: 0 sample(s), but the plan has"),
+    ("one1", "uavs[1].samples: 1 sample(s)"),
+    ("short2", "uavs[2].samples: 970 samples, uavs[0] has 971"),
+    ("shift1", "uavs[1].samples: sample 5 at t = "),
+    ("t0", "uavs[0].samples: the first sample's t must be 0"),
+    ("no_segments", "uavs[0].samples: samples, but no segments"),
+])
+def test_plan_file_inconsistent_samples_refused(plan, tmp_path, edit, where):
+    """A phf-plan/1 file with a path in which a UAV has no samples (or other
+    samples than the others) was published as an "ok" plan, that UAV with
+    an empty path (and dt and V_f 0 when it was UAV 0).  phf-plan never
+    writes such a file (empty samples only without a path): refused, exit
+    2, nothing published."""
+    _, doc = plan
+    doc = json.loads(json.dumps(doc))
+    u = doc["uavs"]
+    if edit.startswith("empty"):
+        u[int(edit[-1])]["samples"] = []
+    elif edit == "one1":
+        u[1]["samples"] = u[1]["samples"][:1]
+    elif edit == "short2":
+        u[2]["samples"] = u[2]["samples"][:-1]
+    elif edit == "shift1":
+        u[1]["samples"][5][0] += 0.25
+    elif edit == "t0":
+        for x in u:
+            x["samples"][0][0] = 0.5
+    else:
+        doc["segments"] = []
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(doc))
+    log = tmp_path / "x.lcmlog"
+    r = run_pub("--plan", bad, "--url", f"file://{log}?mode=w")
+    assert r.returncode == 2, r.stderr
+    assert where in r.stderr, r.stderr
+    assert not log.exists()
+    # Without a path (no segments) and without samples: a no-path plan, published.
+    if edit == "no_segments":
+        for x in u:
+            x["samples"] = []
+        bad.write_text(json.dumps(doc))
+        r = run_pub("--plan", bad, "--url", f"file://{log}?mode=w")
+        assert r.returncode == 0 and "(no path)" in r.stderr, r.stderr
+
+
+# ---- Fingerprints: doc/LCM.md's table, lcm-gen's rule, the generated code -------
+PRIMITIVE = {"int8_t", "int16_t", "int32_t", "int64_t", "byte", "float", "double", "string", "boolean"}
+
+
+def _lcm_members(text):
+    """(type, name, [dimension]) of a struct's members (constants left out)."""
+    text = re.sub(r"//[^\n]*", "", text)
+    members = []
+    for decl in text[text.index("{") + 1:text.rindex("}")].split(";"):
+        decl = decl.strip()
+        if decl and not decl.startswith("const"):
+            typ, name, dims = re.match(r"(\w+)\s+(\w+)\s*((?:\[[^\]]+\]\s*)*)$", decl).groups()
+            members.append((typ, name, [d.strip() for d in re.findall(r"\[([^\]]+)\]", dims)]))
+    return members
+
+
+def _hash_update(v, c):
+    """lcm-gen: v = ((v << 8) ^ (v >> 55)) + c on a signed int64 (>> arithmetic)."""
+    v = (((v << 8) ^ (v >> 55)) + c) % 2**64
+    return v - 2**64 if v >= 2**63 else v
+
+
+def _hash_string(v, s):
+    v = _hash_update(v, len(s))
+    for ch in s:
+        v = _hash_update(v, ord(ch))
+    return v
+
+
+def _base_hash(members):
+    v = 0x12345678
+    for typ, name, dims in members:
+        v = _hash_string(v, name)
+        if typ in PRIMITIVE:
+            v = _hash_string(v, typ)
+        v = _hash_update(v, len(dims))
+        for d in dims:
+            v = _hash_update(v, 0 if d.isdigit() else 1)     # LCM_CONST 0, LCM_VAR 1
+            v = _hash_string(v, d)
+    return v % 2**64
+
+
+def _fingerprint(types, name, parents=()):
+    if name in parents:
+        return 0
+    h = _base_hash(types[name])
+    for typ, _, _ in types[name]:
+        if typ not in PRIMITIVE:
+            h += _fingerprint(types, typ, parents + (name,))
+    h %= 2**64
+    return ((h << 1) + (h >> 63)) % 2**64
+
+
+def test_doc_fingerprints_are_the_generated_ones(T, tmp_path):
+    """doc/LCM.md's table of base hashes and wire fingerprints: recomputed
+    here from lcm/phf/*.lcm by lcm-gen's rule, equal to the generated
+    Python's _get_packed_fingerprint(), the generated C's constant, and the
+    first 8 bytes of what the publisher sends."""
+    doc = (REPO / "doc" / "LCM.md").read_text()
+    rows = re.findall(r"^\| `phf\.(\w+)` \| `0x([0-9a-f]{16})` \| `0x([0-9a-f]{16})` \|", doc, re.M)
+    types = {p.stem: _lcm_members(p.read_text()) for p in (REPO / "lcm" / "phf").glob("*.lcm")}
+    assert sorted(n for n, _, _ in rows) == sorted(types)
+    for name, base, wire in rows:
+        base, wire = int(base, 16), int(wire, 16)
+        assert _base_hash(types[name]) == base, name
+        assert _fingerprint(types, name) == wire, name
+        assert getattr(T, name)._get_packed_fingerprint() == wire.to_bytes(8, "big"), name
+        c = (GEN_C_DIR / f"phf_{name}.c").read_text()
+        assert f"(uint64_t)0x{base:016x}LL" in c, name
+    fp = {name: int(wire, 16).to_bytes(8, "big") for name, _, wire in rows}
+    log = tmp_path / "a.lcmlog"
+    assert run_pub(SCENARIO, "--url", f"file://{log}?mode=w", "-q").returncode == 0
+    for _, _, c, d in L.read_log(log):
+        assert d[:8] == fp["formation_path_t" if c == "PHF_FORMATION" else "uav_path_t"]
+
+
 ARM_GCC = shutil.which("arm-none-eabi-gcc")
-GEN_C_DIR = TYPES_DIR.parent
 
 
 @pytest.mark.skipif(ARM_GCC is None, reason="arm-none-eabi-gcc not installed")
@@ -438,3 +637,89 @@ def test_replan_from_pose_inside_network_namespace(T, plan, tmp_path):
         s0 = pages[0].samples[0]
         assert math.isclose(s0.x, x + dx * math.cos(h) - dy * math.sin(h), abs_tol=1e-9)
         assert math.isclose(s0.y, y + dx * math.sin(h) + dy * math.cos(h), abs_tol=1e-9)
+
+
+SIX_SLOTS = [[0.5, 0.0], [-0.3, 0.4], [-0.3, -0.4], [-0.5, 0.1], [0.2, 0.3], [0.2, -0.3]]
+SIX_DT = 0.25     # s: 3882 samples, 31 pages per UAV, 187 messages (1.3 MB) a round
+
+
+@needs_netns
+@needs_logger
+@pytest.mark.skipif(lcm is None, reason="the Python `lcm` module (PyPI lcm) is needed to receive live")
+def test_six_uavs_small_dt_every_path_complete_over_udpm(T, tmp_path):
+    """The new user's loss, for real: six UAVs at dt 0.25 s, two rounds on
+    udpm inside the namespace, at the default pace.  Three receivers at
+    once: the listener (--complete), a receiver (the listener's Receiver
+    class) that writes every UAV's reassembled path, and lcm-logger.
+    Every UAV's path must be complete and equal, sample for sample, to
+    phf-plan's for the same scenario and dt; the logger must have every
+    message of both rounds.  The old publisher sent a round as one burst
+    (UAV after UAV, page after page): the receivers' buffers (LCM's queue
+    of 30 messages a subscription, the kernel's ~200 kB) overflowed at the
+    same place every round, so UAVs 3-5 never completed (and the logger
+    got about 30 of 187 messages)."""
+    sc = json.loads(SCENARIO.read_text())
+    sc["formation"]["slots"] = SIX_SLOTS
+    scen = tmp_path / "six.json"
+    scen.write_text(json.dumps(sc))
+    planned = tmp_path / "six_plan.json"
+    r = subprocess.run([str(PHF_PLAN), str(scen), "--dt", str(SIX_DT), "-o", str(planned), "-q"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(planned.read_text())
+    assert len(doc["uavs"]) == 6 and all(len(u["samples"]) > 30 * 128 for u in doc["uavs"])
+    log, out, dump, done = (tmp_path / n for n in ("six.lcmlog", "listener.txt", "paths.json", "done"))
+    receiver = tmp_path / "receive.py"
+    receiver.write_text(
+        "import importlib.util, json, os, sys, time\n"
+        "import lcm\n"
+        "spec = importlib.util.spec_from_file_location('lcm_listener', os.environ['LISTENER'])\n"
+        "L = importlib.util.module_from_spec(spec); spec.loader.exec_module(L)\n"
+        "T = L.load_types(os.environ['TYPES'])\n"
+        "lines = []\n"
+        "rx = L.Receiver(T, out=lines.append)\n"
+        "lc = lcm.LCM(os.environ['URL'])\n"
+        "lc.subscribe('PHF_.*', lambda c, d: rx.handle(c, d))\n"
+        "end = time.monotonic() + 40\n"
+        "while time.monotonic() < end and not os.path.exists(os.environ['DONE']):\n"
+        "    lc.handle_timeout(100)\n"
+        "while lc.handle_timeout(300) > 0:\n"      # what is still queued
+        "    pass\n"
+        "paths = {s: [p, [[x.t, x.x, x.y, x.heading, x.speed, x.turn_rate] for x in smp]]\n"
+        "         for s, (p, smp) in rx.paths.items()}\n"
+        "json.dump({'paths': paths, 'lost': rx.lost, 'silent': rx.silent, 'lines': lines,\n"
+        "           'formation_msgs': rx.formation_msgs}, open(os.environ['DUMP'], 'w'))\n")
+    script = (
+        '"$LOGGER" -q -f --lcm-url="$URL" "$LOG" & LOGGER_PID=$!\n'
+        '"$PY" "$LISTENER" --types "$TYPES" --url "$URL" --complete --timeout 40 > "$OUT" & LST=$!\n'
+        '"$PY" "$RECEIVER" & RCV=$!\n'
+        "sleep 1.5\n"
+        'timeout 60 "$PUB" "$SCEN" --url "$URL" --dt "$DT" --rate 2 --count 2 --plan-id 66 -q\n'
+        "sleep 0.5\n"
+        'touch "$DONE"\n'
+        "LST_RC=0; wait $LST || LST_RC=$?\n"
+        "wait $RCV\n"
+        "kill -INT $LOGGER_PID\nwait $LOGGER_PID || true\n"
+        'echo "listener exit $LST_RC"\n')
+    r = in_netns(script, _env(URL=UDPM_URL, LOG=str(log), OUT=str(out), PY=sys.executable, LISTENER=str(LISTENER),
+                              TYPES=str(TYPES_DIR), PUB=str(PUB), SCEN=str(scen), LOGGER=LCM_LOGGER,
+                              RECEIVER=str(receiver), DUMP=str(dump), DONE=str(done), DT=str(SIX_DT)),
+                 timeout=150)
+    got = json.loads(dump.read_text())
+    text = out.read_text()
+    msgs = [(c, m) for c, m in decode_log(T, log) if c.startswith("PHF_")]   # not LCM_SELF_TEST
+    per_round = 1 + sum(max(1, -(-len(u["samples"]) // 128)) for u in doc["uavs"])
+    report = (f"receiver: {sorted(got['paths'])} complete, lost {got['lost']}, silent {got['silent']}; "
+              f"logger {len(msgs)} of {2 * per_round} messages; listener:\n{text[-2000:]}")
+    # The receiver: every UAV's whole path, the plan's samples bit for bit.
+    assert sorted(got["paths"]) == [str(u["slot"]) for u in doc["uavs"]], report
+    for u in doc["uavs"]:
+        plan_id, samples = got["paths"][str(u["slot"])]
+        assert plan_id == 66 and samples == u["samples"], report
+    # The listener: six complete lines, nothing incomplete, exit 0.
+    for u in doc["uavs"]:
+        assert f"UAV {u['slot']} plan=66 complete samples={len(u['samples'])} " in text, report
+    assert "INCOMPLETE" not in text and "listener exit 0" in r.stdout, report
+    # lcm-logger: both rounds, every message (the pages of a round in the order of doc/LCM.md).
+    assert len(msgs) == 2 * per_round, report
+    check_against_plan(msgs, doc, 66, rounds=2)
