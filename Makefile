@@ -160,7 +160,7 @@ test-c: $(TEST_BINS) $(PLUGIN_TESTS)
 check-symbols: lib
 	@sh tests/check_symbols.sh $(BUILD) $(if $(shell command -v $(ARM_CC)),cross,host-only)
 
-$(BUILD)/tests/tools/%: tests/tools/%.c $(STATIC)
+$(BUILD)/tests/tools/%: tests/tools/%.c $(STATIC) $(BUILD)/gen/paper_scenarios.h
 	@mkdir -p $(dir $@)
 	$(CC) $(TEST_FLAGS) $(CPPFLAGS) $< -o $@ $(STATIC) -lm
 

@@ -238,3 +238,44 @@ def test_verifier_catches(plan1, how):
     p, s = _broken(plan1, how)
     rep = verify_plan(p, s)
     assert not rep.ok, how
+
+
+# ---- settings the trial found missing or unchecked ------------------------------------
+TOOLS = os.environ.get("PHF_TEST_TOOLS")
+
+
+def _core_run(pose, seed, uniform, optimizer=None):
+    """The same plan by the core alone: tests/tools/phf_plan_run (the paper
+    scenario compiled into C, no JSON, no Python)."""
+    exe = Path(TOOLS or "") / "phf_plan_run"
+    if not TOOLS or not exe.exists():
+        pytest.skip("PHF_TEST_TOOLS/phf_plan_run not built (run `make test-python`)")
+    args = [str(exe), str(pose), str(seed), str(int(uniform))] + ([optimizer] if optimizer else [])
+    out = subprocess.run(args, capture_output=True, text=True, timeout=120, check=True).stdout
+    kv = dict(line.split(" ", 1) for line in out.splitlines())
+    assert kv["status"] == "PHF_OK"
+    return float(kv["fitness"]), int(kv["evaluations"]), kv["feasible"] == "1"
+
+
+@pytest.mark.parametrize("optimizer", ["mhpsga", "hpsga"])
+def test_uniform_start_changes_the_run_and_is_the_cores(plan1, optimizer):
+    """uniform_start (the paper's uniform initial populations, for the
+    README's MHPSGA / HPSGA comparison): the run differs from the default
+    one on paper pose 1 and is the core's own run with
+    phf_plan_settings.uniform_start = 1, bit for bit; set as a plan()
+    keyword or on the ScenarioSpec's settings."""
+    default = plan1 if optimizer == "mhpsga" else phf.plan(paper(), optimizer=optimizer)
+    uniform = phf.plan(paper(), optimizer=optimizer, uniform_start=True)
+    assert (uniform["cost"]["fitness"], uniform["evaluations"]) != \
+        (default["cost"]["fitness"], default["evaluations"])
+    assert uniform["status"] == "ok" and verify_plan(uniform, paper()).ok
+    spec = phf.read_scenario(paper())
+    spec.settings.uniform_start = 1
+    assert phf.plan(spec, optimizer=optimizer)["cost"] == uniform["cost"]
+    assert phf.plan(paper(), optimizer=optimizer, uniform_start=False)["cost"] == default["cost"]
+    fit, evals, ok = _core_run(1, 1, True, optimizer)
+    assert (fit, evals, ok) == (uniform["cost"]["fitness"], uniform["evaluations"], True)
+    fit, evals, ok = _core_run(1, 1, False, optimizer)
+    assert (fit, evals) == (default["cost"]["fitness"], default["evaluations"])
+    with pytest.raises(ValueError, match="uniform_start: must be True or False"):
+        phf.plan(paper(), uniform_start="yes")

@@ -1,9 +1,15 @@
 """Loading libphf and mirroring its structs with ctypes.
 
 Layouts follow include/phf/*.h field for field.  At load time every mirrored
-struct is compared with the library's own ``phf_sizeof_*()`` and a few
-behavioural probes check field offsets (see :func:`check_layouts`); any
-mismatch raises ImportError instead of letting a call corrupt memory.
+struct is compared with the library's own ``phf_sizeof_*()``, a few
+behavioural probes check field offsets, and, when the headers are at hand
+(the source tree, $PHF_INCLUDE, or <prefix>/include beside the library),
+every mirror's field names and their order are compared with the struct's
+members there, which catches a member the sizes cannot see (one that fits
+in the tail padding); see :func:`check_layouts`.  Any mismatch raises
+ImportError instead of letting a call corrupt memory.  (The library itself
+has no table of member offsets to compare with: tests/python compare every
+offset with the C compiler's.)
 
 Capacities (PHF_MAX_SLOTS, ...) size the mirrors.  They come from the
 library itself (phf_get_capacities()), so a library built with other values
@@ -132,10 +138,37 @@ def _candidates(env):
     # bindings/python/phf/_lib.py -> the repository root is three levels up.
     for root in here.parents[3:4]:
         out.append(root / "build" / "lib" / "libphf.so")
+    # The system's libphf: find_library gives a bare soname ("libphf.so.3")
+    # that the dynamic loader resolves (ldconfig cache, LD_LIBRARY_PATH), not
+    # a path to test for existence.  A str, not a Path: open_library passes
+    # it to CDLL as it is.
     found = ctypes.util.find_library("phf")
     if found:
-        out.append(Path(found))
+        out.append(found)
     return out, False
+
+
+class _DlInfo(ctypes.Structure):
+    _fields_ = [("dli_fname", ctypes.c_char_p), ("dli_fbase", ctypes.c_void_p),
+                ("dli_sname", ctypes.c_char_p), ("dli_saddr", ctypes.c_void_p)]
+
+
+def _loaded_path(cdll):
+    """The file the dynamic loader opened for cdll (dladdr of one of its
+    symbols), as a Path; None when that cannot be told.  A library found by
+    soname ("libphf.so.3") is then known by its real place, where its
+    headers and the NLopt plugin are looked for."""
+    try:
+        dladdr = ctypes.CDLL(None).dladdr
+        dladdr.restype = ctypes.c_int
+        dladdr.argtypes = [ctypes.c_void_p, ctypes.POINTER(_DlInfo)]
+        info = _DlInfo()
+        if dladdr(ctypes.cast(cdll.phf_abi_version, ctypes.c_void_p), ctypes.byref(info)) and info.dli_fname:
+            where = Path(os.fsdecode(info.dli_fname))
+            return where if where.is_absolute() else None
+    except (AttributeError, OSError, ValueError):
+        pass
+    return None
 
 
 def open_library(path=None, env=None):
@@ -148,15 +181,17 @@ def open_library(path=None, env=None):
         cands, explicit = _candidates(env)
     errors = []
     for cand in cands:
-        if not explicit and not cand.exists():
+        if not explicit and isinstance(cand, Path) and not cand.exists():
             errors.append("%s: not found" % cand)
             continue
         try:
-            return ctypes.CDLL(str(cand)), cand
+            cdll = ctypes.CDLL(str(cand))
+            return cdll, (_loaded_path(cdll) or cand)
         except OSError as exc:
             errors.append("%s: %s" % (cand, exc))
-    raise ImportError("libphf not found (%s). Build it with `make` (it goes to build/lib/libphf.so) "
-                      "or set PHF_LIBRARY to the path of libphf.so." % "; ".join(errors))
+    raise ImportError("libphf not found (%s). Build it with `make` (it goes to build/lib/libphf.so), "
+                      "set PHF_LIBRARY to the path of libphf.so, or install it (`make install`) where the "
+                      "dynamic loader finds it (ldconfig, LD_LIBRARY_PATH)." % "; ".join(errors))
 
 
 _CDLL, _PATH = open_library()
@@ -337,7 +372,7 @@ class PlanSettings(ctypes.Structure):
                 ("w_radar", real), ("samples_per_segment", c_int), ("continuity", c_int),
                 ("max_evaluations", c_long), ("optimizer", ctypes.POINTER(Optimizer)),
                 ("progress", PROGRESS_FN), ("progress_data", ctypes.c_void_p),
-                ("warm_start", ctypes.POINTER(Waypoint)), ("n_warm_start", c_int)]
+                ("warm_start", ctypes.POINTER(Waypoint)), ("n_warm_start", c_int), ("uniform_start", c_int)]
 
 
 class SegmentInfo(ctypes.Structure):
@@ -397,6 +432,23 @@ LAYOUTS = {
     "scenario": Scenario, "plan_settings": PlanSettings, "plan_result": PlanResult,
     "uav_extrema": UavExtrema,
 }
+#: mirror (a name in this module) -> the C struct it mirrors, for the field
+#: check against the headers (see check_fields).  phf_capacities is read by
+#: position (_CAPACITY_FIELDS), so its field names are checked too.
+C_STRUCTS = {
+    "Vec2": "phf_vec2", "UavLimits": "phf_uav_limits", "Formation": "phf_formation",
+    "KappaDetail": "phf_kappa_detail", "CentreState": "phf_centre_state", "UavState": "phf_uav_state",
+    "Rect": "phf_rect", "Radar": "phf_radar", "ThreatMap": "phf_threat_map", "Delaunay": "phf_delaunay",
+    "Apsp": "phf_apsp", "Sssp": "phf_sssp", "Candidate": "phf_candidate", "Candidates": "phf_candidates",
+    "GraphParams": "phf_graph_params", "Graph": "phf_graph", "GraphPath": "phf_graph_path",
+    "Ph5": "phf_ph5", "Ph5Point": "phf_ph5_point", "Ph5Kmax": "phf_ph5_kmax",
+    "OptSettings": "phf_opt_settings", "Optimizer": "phf_optimizer", "OptRegistry": "phf_opt_registry",
+    "OptResult": "phf_opt_result", "Pose": "phf_pose", "Scenario": "phf_scenario", "Waypoint": "phf_waypoint",
+    "PlanSettings": "phf_plan_settings", "SegmentInfo": "phf_segment_info", "PlanCost": "phf_plan_cost",
+    "Joint": "phf_joint", "PlanViolation": "phf_plan_violation", "PlanResult": "phf_plan_result",
+    "UavExtrema": "phf_uav_extrema", "UavSample": "phf_uav_sample",
+}
+
 #: Structs another layout query must exist for before the module is usable:
 #: the planner needs the PH segment and scenario layouts too.
 MODULES = {
@@ -548,7 +600,8 @@ def _probe_plan(lib):
     ok = st == 0 and s.seed == 1 and s.opt.populations == 5 and s.opt.particles == 20 \
         and s.opt.generations == 50 and s.opt.migration_interval == 5 and s.w_length == 0.03 \
         and s.w_bending == 0.03 and s.w_radar == 0.1 and s.samples_per_segment == 50 \
-        and s.continuity == 1 and s.max_evaluations == 0 and not s.optimizer
+        and s.continuity == 1 and s.max_evaluations == 0 and not s.optimizer and s.n_warm_start == 0 \
+        and getattr(s, "uniform_start", 0) == 0
     if not ok:
         return False, "phf_plan_settings_default gave status %d, populations %d, samples %d" % (
             st, s.opt.populations, s.samples_per_segment)
@@ -581,9 +634,131 @@ PROBES = {"formation": _probe_formation, "delaunay": _probe_delaunay, "ph": _pro
           "plan": _probe_plan}
 
 
-def check_layouts(lib, layouts=None, probes=None):
-    """Compares every mirrored struct with the library; raises ImportError on
-    any mismatch.  Fills lib.sizes and lib.modules (the modules usable)."""
+def _strip_c_comments(text):
+    import re
+    return re.sub(r"//[^\n]*", "", re.sub(r"/\*.*?\*/", " ", text, flags=re.S))
+
+
+def _decl_names(decl):
+    """Member names of one C declaration ("phf_real x, y[3]", "struct {...} work",
+    "int (*fn)(void)"), or None when it cannot be read."""
+    import re
+    decl = " ".join(decl.split())
+    if not decl:
+        return []
+    if "{" in decl:                     # a nested struct or union: the names after its body
+        decl = "int " + decl[decl.rindex("}") + 1:]
+    fp = re.findall(r"\(\s*\*\s*(\w+)\s*\)\s*\(", decl)
+    if fp:
+        return fp if len(fp) == 1 else None
+    decl = re.sub(r"\[[^\]]*\]", "", decl)          # array sizes
+    decl = re.sub(r":\s*\w+", "", decl)               # bit fields
+    names = []
+    for i, part in enumerate(decl.split(",")):
+        words = re.findall(r"\w+", part)
+        if not words or (i == 0 and len(words) < 2):
+            return None
+        names.append(words[-1])
+    return names
+
+
+def header_struct_fields(include_dir):
+    """{C struct name: [member names in order]} of every struct defined in
+    include_dir/phf/*.h.  A struct whose body has preprocessor lines or a
+    member this reader cannot name is left out (it is then not checked)."""
+    import re
+    out = {}
+    for h in sorted(Path(include_dir, "phf").glob("*.h")):
+        try:
+            text = _strip_c_comments(h.read_text())
+        except (OSError, UnicodeDecodeError):
+            continue
+        for m in re.finditer(r"\bstruct\s+(\w+)\s*\{", text):
+            depth, i = 0, m.end() - 1
+            for i in range(m.end() - 1, len(text)):
+                depth += {"{": 1, "}": -1}.get(text[i], 0)
+                if depth == 0:
+                    break
+            body = text[m.end():i]
+            if depth != 0 or "#" in body:
+                continue
+            decls, cur, d = [], [], 0
+            for ch in body:
+                d += {"{": 1, "}": -1}.get(ch, 0)
+                if ch == ";" and d == 0:
+                    decls.append("".join(cur))
+                    cur = []
+                else:
+                    cur.append(ch)
+            names = []
+            for decl in decls:
+                got = _decl_names(decl)
+                if got is None:
+                    names = None
+                    break
+                names += got
+            if names:
+                out[m.group(1)] = names
+    return out
+
+
+def include_dir(env, lib_path):
+    """The headers the mirrors are checked against: $PHF_INCLUDE, else the
+    source tree this package lives in, else <prefix>/include beside the
+    loaded library's <prefix>/lib; None when none has phf/phf.h."""
+    cands = []
+    if env.get("PHF_INCLUDE"):
+        cands.append(Path(env["PHF_INCLUDE"]))
+    cands.append(Path(__file__).resolve().parents[3] / "include")
+    if lib_path is not None:
+        lib = Path(lib_path)
+        if lib.is_absolute():
+            cands.append(lib.resolve().parent.parent / "include")
+    for c in cands:
+        if (c / "phf" / "phf.h").is_file():
+            return c
+    return None
+
+
+def _mirror_names(cls):
+    # ctypes names that are C keywords in Python get a trailing "_" (lambda_)
+    return [f[0][:-1] if f[0].endswith("_") else f[0] for f in cls._fields_]
+
+
+def check_fields(fields, mirrors=None):
+    """Compares each mirror's field names, in order, with its C struct's
+    members as the headers declare them ({C name: [names]}, see
+    header_struct_fields): a list of the differences, empty when they agree.
+    The sizes cannot see a member missing from the mirror when it fits in
+    the struct's tail padding (phf_plan_settings.uniform_start did)."""
+    g = globals()
+    mirrors = C_STRUCTS if mirrors is None else mirrors
+    wrong = []
+    pairs = [("%s (%s)" % (c, py), _mirror_names(g[py]), c) for py, c in mirrors.items()]
+    pairs.append(("phf_capacities (_CAPACITY_FIELDS)", [f for f, _ in _CAPACITY_FIELDS], "phf_capacities"))
+    for label, have, cname in pairs:
+        want = fields.get(cname)
+        if want is None or have == want:
+            continue
+        missing = [n for n in want if n not in have]
+        extra = [n for n in have if n not in want]
+        why = []
+        if missing:
+            why.append("the mirror lacks %s" % ", ".join(missing))
+        if extra:
+            why.append("the header has no %s" % ", ".join(extra))
+        if not why:
+            why.append("members in another order: header %s, mirror %s" % (", ".join(want), ", ".join(have)))
+        wrong.append("%s: %s" % (label, "; ".join(why)))
+    return wrong
+
+
+def check_layouts(lib, layouts=None, probes=None, headers=None):
+    """Compares every mirrored struct with the library (its sizes, then the
+    behavioural probes) and, when headers (an include directory) is given,
+    every mirror's field names with the struct's members there; raises
+    ImportError on any mismatch.  Fills lib.sizes and lib.modules (the
+    modules usable)."""
     layouts = LAYOUTS if layouts is None else layouts
     probes = PROBES if probes is None else probes
     abi = lib.fn("phf_abi_version")()
@@ -610,6 +785,11 @@ def check_layouts(lib, layouts=None, probes=None):
             if not ok:
                 raise ImportError("libphf at %s: field layout check failed for module %s (%s). "
                                   "Refusing to run." % (lib.path, module, what))
+    if headers is not None:
+        wrong = check_fields(header_struct_fields(headers))
+        if wrong:
+            raise ImportError("the Python mirrors of libphf's structs do not match the headers in %s (%s): "
+                              "update bindings/python/phf/_lib.py. Refusing to run." % (headers, "; ".join(wrong)))
     return lib
 
 
@@ -648,4 +828,4 @@ def load(path=None, env=None):
             diff = ", ".join("%s %d (mirrors %d)" % (k, caps[k], CAPACITIES[k]) for k in caps if caps[k] != CAPACITIES[k])
             raise ImportError("libphf at %s was built with other capacities than the mirrors of this process "
                               "(%s): load it in a fresh process" % (where, diff))
-    return check_layouts(Library(cdll, where))
+    return check_layouts(Library(cdll, where), headers=include_dir(os.environ if env is None else env, where))

@@ -118,7 +118,8 @@ def _check_int(v, what, lo, hi):
     return v
 
 
-def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None, warm_start=None):
+def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None, warm_start=None,
+         uniform_start=None):
     """Plans a scenario (dict, path or ScenarioSpec) and returns the
     phf-plan/1 dict.
 
@@ -128,7 +129,9 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
     progress: optional callable(stage, generation, evaluations, best) called
     after every generation; a true return value stops the run (the best plan
     so far is returned, with "stopped": true).  warm_start: a previous plan
-    dict (its waypoints seed the optimiser).
+    dict (its waypoints seed the optimiser).  uniform_start: True draws
+    each stage's initial population uniformly, as the paper does
+    (phf_plan_settings.uniform_start; default False: one heuristic particle).
 
     Raises ValueError for a bad argument, ScenarioError (a ValueError with
     .path) for a bad scenario ("json.path: reason", an unknown
@@ -143,6 +146,10 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
         s.seed = _check_int(seed, "seed", 0, 2 ** 64 - 1)
     if budget is not None:
         s.max_evaluations = _check_int(budget, "budget", 0, 2 ** 62)
+    if uniform_start is not None:
+        if not isinstance(uniform_start, (bool, int)) or uniform_start not in (0, 1):
+            raise ValueError("uniform_start: must be True or False, got %r" % (uniform_start,))
+        s.uniform_start = int(uniform_start)
     if not (isinstance(dt, (int, float)) and not isinstance(dt, bool) and math.isfinite(dt)
             and DT_MIN <= dt <= DT_MAX):
         raise ValueError("dt: must be a number of seconds in [%g, %g], got %r" % (DT_MIN, DT_MAX, dt))
