@@ -194,7 +194,8 @@ TEXTS = [
     ('{"format": "phf-scenario/1", "name": "a", "name": "b"}', "name: duplicate key"),
     ('{"format": "phf-scenario/1", "formation": {"speed": 1, "speed": 2}}', "formation.speed: duplicate key"),
     ('{"format": "phf-scenario/1", "area": [0, 0, 1', "malformed JSON: unexpected end of input (truncated?)"),
-    ('{"format": "phf-scenario/1",, }', "malformed JSON at line 1, column 29"),
+    # where cJSON stops: one past the character that cannot start a key
+    ('{"format": "phf-scenario/1",, }', "malformed JSON at line 1, column 30"),
     # a trailing comma is named, at its bracket, identically by both readers
     ('{"format": "phf-scenario/1", "name": "x",}',
      "malformed JSON at line 1, column 42: a trailing comma before '}'"),
@@ -211,9 +212,8 @@ def test_bad_texts(text, message, tmp_path):
     with pytest.raises(ValueError) as ei:
         phf.read_scenario(f)
     assert str(ei.value).startswith(message)
-    if PHF_PLAN.exists():
-        expect = message if "trailing comma" in message else message.split(" at line")[0]
-        assert cli_message(tmp_path, text).startswith(expect)
+    if PHF_PLAN.exists():           # the CLI says the same, column included
+        assert cli_message(tmp_path, text) == str(ei.value)
 
 
 def test_nan_and_infinity_tokens_are_not_json(tmp_path):

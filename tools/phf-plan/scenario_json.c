@@ -23,15 +23,37 @@ typedef struct reader {
     size_t cap;
 } reader;
 
+/* buf was cut to fit its buffer: drop a UTF-8 sequence the cut split at its
+ * end, so that what is printed stays UTF-8 (the Python reader's _cut does
+ * the same to its messages). */
+static void utf8_trim(char *buf)
+{
+    size_t n = strlen(buf), i = n;
+    unsigned char lead;
+    size_t need;
+    while (i > 0 && n - i < 3 && ((unsigned char)buf[i - 1] & 0xC0) == 0x80)
+        --i;
+    if (i == 0)
+        return;
+    lead = (unsigned char)buf[i - 1];
+    need = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+    if (lead >= 0xC0 && n - (i - 1) < need)
+        buf[i - 1] = '\0';
+}
+
 static int fail(reader *rd, const char *path, const char *fmt, ...)
 {
     va_list ap;
-    int n = snprintf(rd->err, rd->cap, "%s: ", path[0] ? path : "(document)");
-    if (n < 0 || (size_t)n >= rd->cap)
+    int n = snprintf(rd->err, rd->cap, "%s: ", path[0] ? path : "(document)"), m;
+    if (n < 0 || (size_t)n >= rd->cap) {
+        utf8_trim(rd->err);
         return -1;
+    }
     va_start(ap, fmt);
-    vsnprintf(rd->err + n, rd->cap - (size_t)n, fmt, ap);
+    m = vsnprintf(rd->err + n, rd->cap - (size_t)n, fmt, ap);
     va_end(ap);
+    if (m >= 0 && (size_t)m >= rd->cap - (size_t)n)
+        utf8_trim(rd->err);
     return -1;
 }
 
@@ -66,6 +88,8 @@ static void path_key(char *buf, const char *path, const char *key)
     int n = snprintf(buf, PATH_MAX_LEN, "%s%s%s", path, path[0] ? "." : "", key);
     if (n < 0)
         buf[0] = '\0';
+    else if (n >= PATH_MAX_LEN)
+        utf8_trim(buf);
 }
 
 static void path_index(char *buf, const char *path, int i)
@@ -73,6 +97,8 @@ static void path_index(char *buf, const char *path, int i)
     int n = snprintf(buf, PATH_MAX_LEN, "%s[%d]", path, i);
     if (n < 0)
         buf[0] = '\0';
+    else if (n >= PATH_MAX_LEN)
+        utf8_trim(buf);
 }
 
 static const char *type_name(const cJSON *it)

@@ -7,22 +7,58 @@ rule and message for message: the first problem is reported as
 import difflib
 import json
 import math
+import re
+import sys
 from pathlib import Path
 
 from . import _lib as L
 
 EXACT_INT_MAX = 9007199254740992.0
 NAME_MAX = 1024
+#: The CLI's limits on what it says (scenario_json.c PATH_MAX_LEN, cli.h
+#: CLI_ERR_MAX): a JSON path is cut to 255 bytes, a message to 511.
+PATH_MAX_BYTES = 255
+MESSAGE_MAX_BYTES = 511
+#: cJSON's nesting limit (CJSON_NESTING_LIMIT): deeper is malformed JSON.
+CJSON_NESTING_LIMIT = 1000
+#: The CLI's reader says "nested too deeply" below this depth.
+NESTING_MAX = 64
+
+
+def _utf8(s):
+    try:
+        return s.encode("utf-8", "surrogateescape")
+    except UnicodeEncodeError:
+        return s.encode("utf-8", "surrogatepass")
+
+
+def _cut(s, n):
+    """s cut to n UTF-8 bytes, less a sequence the cut splits at the end:
+    the CLI's rule (scenario_json.c utf8_trim)."""
+    b = _utf8(s)
+    if len(b) <= n:
+        return s
+    b = b[:n]
+    i = len(b)
+    while i > 0 and len(b) - i < 3 and b[i - 1] & 0xC0 == 0x80:
+        i -= 1
+    if i > 0:
+        lead = b[i - 1]
+        need = 4 if lead >= 0xF0 else 3 if lead >= 0xE0 else 2 if lead >= 0xC0 else 1
+        if lead >= 0xC0 and len(b) - (i - 1) < need:
+            b = b[:i - 1]
+    return b.decode("utf-8", "surrogateescape")
 
 
 class ScenarioError(ValueError):
     """A scenario that breaks FORMATS.md; ``path`` is the JSON path ("" for
     the whole document, None for text that is not JSON at all)."""
 
-    def __init__(self, path, reason):
+    def __init__(self, path, reason, cut=True):
         self.path = path
         self.reason = reason
-        super().__init__(reason if path is None else "%s: %s" % (path or "(document)", reason))
+        text = reason if path is None else "%s: %s" % (path or "(document)", reason)
+        super().__init__(_cut(text, MESSAGE_MAX_BYTES) if cut else text)
 
 
 def _g(v):
@@ -55,7 +91,11 @@ def _type_name(v):
 
 
 def _key(path, key):
-    return "%s.%s" % (path, key) if path else key
+    return _cut("%s.%s" % (path, key) if path else key, PATH_MAX_BYTES)
+
+
+def _index(path, i):
+    return _cut("%s[%d]" % (path, i), PATH_MAX_BYTES)
 
 
 class _DupDict(dict):
@@ -67,8 +107,14 @@ class _BadConstant(Exception):
     pass
 
 
+def _c_string(v):
+    """A string as the CLI's C code sees it: up to its first NUL ("\\u0000")."""
+    return v.split("\0", 1)[0] if isinstance(v, str) and "\0" in v else v
+
+
 def _pairs(pairs):
     out = {}
+    pairs = [(_c_string(k), _c_string(v)) for k, v in pairs]
     for k, v in pairs:
         if k in out:
             d = _DupDict(pairs)
@@ -82,66 +128,210 @@ def _bad_constant(name):
     raise _BadConstant(name)
 
 
-def _find_duplicate(v, path):
-    """Path of the first duplicate key, in the order cJSON's reader checks."""
+def _find_duplicate(v, path, depth=0):
+    """(path, reason) of the first duplicate key or too deep a value, in the
+    order the CLI's reader checks them (scenario_json.c check_duplicates)."""
+    if depth > NESTING_MAX:
+        return path, "nested too deeply"
     if isinstance(v, dict):
         pairs = v.pairs if isinstance(v, _DupDict) else list(v.items())
         seen = set()
         for k, c in pairs:
             sub = _key(path, k)
             if k in seen:
-                return sub
+                return sub, "duplicate key"
             seen.add(k)
-            found = _find_duplicate(c, sub)
+            found = _find_duplicate(c, sub, depth + 1)
             if found is not None:
                 return found
     elif isinstance(v, list):
         for i, c in enumerate(v):
-            found = _find_duplicate(c, "%s[%d]" % (path, i))
+            found = _find_duplicate(c, _index(path, i), depth + 1)
             if found is not None:
                 return found
     return None
 
 
 def _line_col(text, off):
-    line = text.count("\n", 0, off) + 1
-    col = off - (text.rfind("\n", 0, off) + 1) + 1
-    return line, col
+    """Line and column (1-based) of offset off, the column in bytes, as the
+    CLI counts them."""
+    b = _utf8(text[:off])
+    return b.count(b"\n") + 1, len(b) - (b.rfind(b"\n") + 1) + 1
 
 
-def _trailing_comma(text, pos):
-    """The offset of the closing bracket at pos whose previous non-space
-    character is a comma ("[1, 2,]"), else None; the CLI's reader
-    (tools/phf-plan/scenario_json.c) applies the same rule."""
-    if pos >= len(text) or text[pos] not in "}]":
+def _trailing_comma(text, off):
+    """The CLI's rule (scenario_json.c trailing_comma): from the parser's
+    stop, back over white space to a closing bracket whose previous
+    non-space character is a comma ("[1, 2,]"): the bracket's offset, else
+    None."""
+    i = min(off, len(text) - 1)
+    while i > 0 and text[i] in " \t\n\r":
+        i -= 1
+    if i < 0 or text[i] not in "}]":
         return None
-    before = text[:pos].rstrip(" \t\n\r")
-    return pos if before.endswith(",") else None
+    bracket = i
+    while i > 0 and text[i - 1] in " \t\n\r":
+        i -= 1
+    return bracket if i > 0 and text[i - 1] == "," else None
+
+
+def _skip_string(t, i):
+    """t[i] is a quote: the offset after the string's closing quote."""
+    i += 1
+    while i < len(t) and t[i] != '"':
+        i += 2 if t[i] == "\\" else 1
+    return i + 1
+
+
+def _bad_number(t):
+    """The CLI's check after cJSON has parsed the text (scenario_json.c
+    bad_number): the offset of the first number token outside strings that
+    breaks JSON's grammar (cJSON's strtod takes "01", "1." and "-.5"), else
+    None.  A token is bad when the grammar does not match at its start, or
+    when a number character follows what it matches."""
+    i, n = 0, len(t)
+    while i < n:
+        c = t[i]
+        if c == '"':
+            i = _skip_string(t, i)
+        elif c == "-" or c in "0123456789":
+            m = _JSON_NUMBER.match(t, i)
+            if m is None or (m.end() < n and t[m.end()] in _NUMBER_CHARS):
+                return i
+            i = m.end()
+        else:
+            i += 1
+    return None
+
+
+_NUMBER_CHARS = frozenset("0123456789+-eE.")
+_STRTOD = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_JSON_NUMBER = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?")
+
+
+def _cjson_number(t, pos):
+    """(start, end) of the number cJSON reads where Python's parser stopped
+    at pos, when it is one JSON does not allow ("01", "1.", "-.5"); else
+    None.  cJSON takes the run of number characters at a value and hands it
+    to strtod, which reads what it can."""
+    start = min(pos, len(t))
+    while start > 0 and t[start - 1] in _NUMBER_CHARS:
+        start -= 1
+    if start >= len(t) or not (t[start] == "-" or t[start].isdigit()):
+        return None
+    end = start
+    while end < len(t) and t[end] in _NUMBER_CHARS:
+        end += 1
+    m = _STRTOD.match(t, start, end)
+    if not m or m.end() < pos or _JSON_NUMBER.fullmatch(m.group()):
+        return None
+    return start, m.end()
+
+
+def _constant_offset(t):
+    """Offset of the first NaN / Infinity / -Infinity outside strings (not
+    JSON: cJSON stops there)."""
+    i = 0
+    while i < len(t):
+        if t[i] == '"':
+            i = _skip_string(t, i)
+            continue
+        if t.startswith(("NaN", "Infinity", "-Infinity"), i):
+            return i
+        i += 1
+    return len(t)
+
+
+def _too_deep(t):
+    """Offset of the first array or object that opens deeper than cJSON's
+    nesting limit (the document's own object is depth 1), else None."""
+    depth, i = 0, 0
+    while i < len(t):
+        c = t[i]
+        if c == '"':
+            i = _skip_string(t, i)
+            continue
+        if c in "[{":
+            depth += 1
+            if depth > CJSON_NESTING_LIMIT:
+                return i
+        elif c in "]}":
+            depth -= 1
+        i += 1
+    return None
+
+
+def _cjson_offset(exc):
+    """Where cJSON's parser stops for the error Python's stopped at: one past
+    the opening quote of a string it cannot read (or of a key that is not a
+    string), at the backslash of a bad \\u escape, else the same place."""
+    if exc.msg.startswith(("Unterminated string", "Expecting property name")):
+        return exc.pos + 1
+    if exc.msg.startswith("Invalid \\uXXXX escape"):
+        return exc.pos - 1
+    return exc.pos
+
+
+def _malformed(text, off):
+    """The CLI's message for a parse that stopped at offset off."""
+    bracket = _trailing_comma(text, off) if text else None
+    if bracket is not None:
+        line, col = _line_col(text, bracket)
+        return ScenarioError(None, "malformed JSON at line %d, column %d: a trailing comma before '%s'"
+                             % (line, col, text[bracket]))
+    line, col = _line_col(text, off)
+    if off >= len(text):
+        return ScenarioError(None, "malformed JSON: unexpected end of input (truncated?) at line %d, column %d"
+                             % (line, col))
+    return ScenarioError(None, "malformed JSON at line %d, column %d" % (line, col))
+
+
+def _loads(text):
+    limit = sys.getrecursionlimit()
+    try:    # cJSON nests up to 1000 deep: so may Python's parser, here
+        sys.setrecursionlimit(max(limit, CJSON_NESTING_LIMIT + 500))
+        return json.loads(text, object_pairs_hook=_pairs, parse_constant=_bad_constant, strict=False)
+    finally:
+        sys.setrecursionlimit(limit)
 
 
 def parse_json(text):
-    """JSON text -> Python; duplicate keys, NaN and Infinity are refused
-    (ScenarioError, a ValueError)."""
+    """JSON text -> Python, as the CLI's reader (cJSON and its checks) takes
+    it, with the same message for the first problem: a NUL byte, malformed
+    JSON where cJSON stops (NaN and Infinity are not JSON; control
+    characters inside strings are taken, as cJSON takes them), numbers JSON
+    does not allow ("01", "1.": "invalid number"), duplicate keys, more than
+    64 levels of nesting ("nested too deeply").  A string is cut at a
+    "\\u0000", as C strings end there.  ScenarioError, a ValueError."""
     if "\0" in text:
         line, col = _line_col(text, text.index("\0"))
         raise ScenarioError(None, "malformed JSON: NUL byte at line %d, column %d" % (line, col))
-    try:
-        doc = json.loads(text, object_pairs_hook=_pairs, parse_constant=_bad_constant)
-    except _BadConstant as exc:
-        raise ScenarioError(None, "malformed JSON: %s is not a JSON value" % exc.args[0]) from None
-    except json.JSONDecodeError as exc:
-        bracket = _trailing_comma(text, exc.pos)
-        if bracket is not None:
-            line, col = _line_col(text, bracket)
-            raise ScenarioError(None, "malformed JSON at line %d, column %d: a trailing comma before '%s'"
-                                % (line, col, text[bracket])) from None
-        if exc.pos >= len(text.rstrip()):
-            raise ScenarioError(None, "malformed JSON: unexpected end of input (truncated?) at line %d, "
-                                    "column %d" % (exc.lineno, exc.colno)) from None
-        raise ScenarioError(None, "malformed JSON at line %d, column %d" % (exc.lineno, exc.colno)) from None
-    dup = _find_duplicate(doc, "")
-    if dup is not None:
-        raise ScenarioError(dup, "duplicate key")
+    deep = _too_deep(text)
+    src = text if deep is None else text[:deep]
+    work = src                     # src with the numbers cJSON takes (and JSON does not) made JSON
+    for _ in range(len(src) + 1):
+        try:
+            doc = _loads(work)
+        except _BadConstant:
+            raise _malformed(text, _constant_offset(work)) from None
+        except json.JSONDecodeError as exc:
+            num = _cjson_number(work, exc.pos)
+            if num is not None:
+                a, b = num
+                work = work[:a] + "0" + " " * (b - a - 1) + work[b:]
+                continue
+            off = _cjson_offset(exc)
+            raise _malformed(text, deep if deep is not None and off >= len(src) else off) from None
+        break
+    if deep is not None:
+        raise _malformed(text, deep)
+    bad = _bad_number(text)
+    if bad is not None:
+        line, col = _line_col(text, bad)
+        raise ScenarioError(None, "malformed JSON: invalid number at line %d, column %d" % (line, col))
+    found = _find_duplicate(doc, "")
+    if found is not None:
+        raise ScenarioError(*found)
     return doc
 
 
@@ -157,15 +347,19 @@ def _did_you_mean(key, allowed):
     """' (did you mean "radars"?)' when an allowed key is close to key
     (difflib.get_close_matches), else "".  On the UTF-8 bytes, as the CLI's
     reader (scenario_json.c close_match) compares them."""
-    close = difflib.get_close_matches(key.encode("utf-8", "surrogatepass"), [a.encode() for a in allowed], n=1)
+    close = difflib.get_close_matches(_utf8(key), [a.encode() for a in allowed], n=1)
     return ' (did you mean "%s"?)' % close[0].decode() if close else ""
+
+
+#: An optional key that is absent (None is JSON's null, a value of the wrong type).
+ABSENT = object()
 
 
 def _get(obj, path, key, required):
     if key not in obj:
         if required:
             raise ScenarioError(_key(path, key), "missing (required)")
-        return None
+        return ABSENT
     return obj[key]
 
 
@@ -323,7 +517,8 @@ _PLANNER_INTS = (
     ("particles", 2.0, L.MAX_PARTICLES, "PHF_MAX_PARTICLES"),
     ("generations", 1.0, L.MAX_GENERATIONS, "PHF_MAX_GENERATIONS"),
     ("migration_interval", 0.0, L.MAX_GENERATIONS, None),
-    ("samples_per_segment", 1.0, 100000.0, None),
+    # The planner's range of N_p (phf_plan.c check_settings), as the CLI's reader.
+    ("samples_per_segment", 2.0, 10000.0, None),
 )
 
 
@@ -334,7 +529,7 @@ def _planner(p, s):
                                  "weights", "samples_per_segment", "optimizer", "continuity"))
     for key, lo, hi, cap in _PLANNER_INTS:
         v = _get(p, "planner", key, False)
-        if v is None:
+        if v is ABSENT:
             continue
         v = _integer(v, "planner." + key, lo, hi, cap)
         if key == "seed":
@@ -344,21 +539,22 @@ def _planner(p, s):
         else:
             setattr(s.opt, key, v)
     w = _get(p, "planner", "weights", False)
-    if w is not None:
+    if w is not ABSENT:
         _check_object(w, "planner.weights", ("length", "bending", "radar"))
         for key in ("length", "bending", "radar"):
             if key in w:
-                setattr(s, "w_" + key, _positive(w, "planner.weights", key, False))
+                # alpha > 0 (the fitness must stay finite), beta, gamma >= 0: as the CLI's reader
+                setattr(s, "w_" + key, _positive(w, "planner.weights", key, key == "length"))
     name = ""
     opt = _get(p, "planner", "optimizer", False)
-    if opt is not None:
+    if opt is not ABSENT:
         if not isinstance(opt, str):
             raise ScenarioError("planner.optimizer", "expected a string, got %s" % _type_name(opt))
-        if not 1 <= len(opt.encode()) < L.OPT_NAME_MAX:
+        if not 1 <= len(_utf8(opt)) < L.OPT_NAME_MAX:
             raise ScenarioError("planner.optimizer", "name must have 1 to %d characters" % (L.OPT_NAME_MAX - 1))
         name = opt
     cont = _get(p, "planner", "continuity", False)
-    if cont is not None:
+    if cont is not ABSENT:
         if not isinstance(cont, str):
             raise ScenarioError("planner.continuity", "expected a string, got %s" % _type_name(cont))
         if cont not in ("G1", "G2"):
@@ -385,9 +581,9 @@ def read_scenario(src, default_settings=None, validate_formation=None):
         if hasattr(src, "read"):
             text = src.read()
         else:
-            text = Path(src).read_text(encoding="utf-8")
-        if isinstance(text, bytes):
-            text = text.decode("utf-8")
+            text = Path(src).read_bytes()
+        if isinstance(text, bytes):     # bytes that are not UTF-8 kept, as the CLI keeps them
+            text = text.decode("utf-8", "surrogateescape")
         doc = parse_json(text)
     if not isinstance(doc, dict):
         raise ScenarioError("", "expected an object, got %s" % _type_name(doc))
@@ -397,11 +593,11 @@ def read_scenario(src, default_settings=None, validate_formation=None):
     _check_object(doc, "", ("format", "name", "area", "formation", "start", "goal", "obstacles", "radars",
                             "planner"))
     name = _get(doc, "", "name", False)
-    if name is None:
+    if name is ABSENT:
         name = ""
     elif not isinstance(name, str):
         raise ScenarioError("name", "expected a string, got %s" % _type_name(name))
-    elif len(name.encode()) >= NAME_MAX:
+    elif len(_utf8(name)) >= NAME_MAX:
         raise ScenarioError("name", "longer than %d bytes" % (NAME_MAX - 1))
     area = _box(_get(doc, "", "area", True), "area", True)
     sc = L.Scenario()
