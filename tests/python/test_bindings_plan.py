@@ -279,3 +279,61 @@ def test_uniform_start_changes_the_run_and_is_the_cores(plan1, optimizer):
     assert (fit, evals) == (default["cost"]["fitness"], default["evaluations"])
     with pytest.raises(ValueError, match="uniform_start: must be True or False"):
         phf.plan(paper(), uniform_start="yes")
+
+
+def test_budget_below_one_population_is_refused_by_name():
+    with pytest.raises(ValueError) as ei:
+        phf.plan(paper(), budget=5)
+    assert str(ei.value).startswith("budget: must be at least populations x particles = 5 x 20 = 100 fitness "
+                                    "evaluations per stage")
+    assert "got 5" in str(ei.value)
+    doc = paper()
+    doc["planner"].update(populations=2, particles=3)
+    with pytest.raises(ValueError, match=r"budget: must be at least populations x particles = 2 x 3 = 6 "):
+        phf.plan(doc, budget=5)
+    for bad in (0, -1, 1.5, True, "100"):
+        with pytest.raises(ValueError, match="^budget: "):
+            phf.plan(paper(), budget=bad)
+    p = phf.plan(doc, budget=6)                 # the least budget runs
+    assert p["evaluations"] <= 2 * 6 + 2 * 6
+
+
+def test_warm_start_shape_is_checked(plan1):
+    bad = [({"a": 1}, 'warm_start: expected a previous plan (a phf-plan/1 dict with "waypoints")'),
+           ([[1, 2, 3, 4]], "warm_start: 2 .. 16 waypoints expected (start first, goal last), got 1"),
+           ([[1, 2, 3], [1, 2, 3, 4]], "warm_start[0]: expected [x, y, heading, m]"),
+           ([[1, 2, 3, 4], [1, 2, "x", 4]], "warm_start[1]: expected numbers"),
+           ([[1, 2, 3, float("nan")], [1, 2, 3, 4]], "warm_start[0]: not finite"),
+           ([[1, 2, 3, 0], [1, 2, 3, 4]], "warm_start[0]: the tangent modulus m (4th number) must be > 0"),
+           ("abc", "warm_start: expected a list of"),
+           ({"waypoints": 5}, "warm_start.waypoints: expected a list of"),
+           ([[0, 0, 0, 1]] * 17, "warm_start: 2 .. 16 waypoints expected")]
+    for ws, msg in bad:
+        with pytest.raises(ValueError) as ei:
+            phf.plan(paper(), warm_start=ws)
+        assert str(ei.value).startswith(msg), (msg, str(ei.value))
+    # a well-formed warm start of another path is not silently dropped
+    with pytest.warns(RuntimeWarning, match="warm_start: 2 waypoints, but this scenario's graph path has %d: "
+                      "not used" % len(plan1["waypoints"])):
+        phf.plan(paper(), warm_start=[[12, 10, 0, 5], [105, 13, 0, 5]], budget=300)
+    # a plan's own waypoints, as a dict or a list, are used: no warning, and the run changes
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        a = phf.plan(paper(), warm_start=plan1, budget=300)
+        b = phf.plan(paper(), warm_start=plan1["waypoints"], budget=300)
+    assert a["cost"] == b["cost"] != phf.plan(paper(), budget=300)["cost"]
+
+
+def test_g2_warm_start_takes_the_legs_ends():
+    """A G2 plan's waypoints are every junction (three pieces a leg); its
+    leg_waypoints say which the optimiser placed: those warm-start a G2 run."""
+    doc = paper()
+    doc["planner"]["continuity"] = "G2"
+    g2 = phf.plan(doc, budget=300)
+    assert len(g2["leg_waypoints"]) < len(g2["waypoints"])
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        p = phf.plan(doc, warm_start=g2, budget=300)
+    assert p["planner"]["continuity"] == "G2"

@@ -118,18 +118,89 @@ def _check_int(v, what, lo, hi):
     return v
 
 
+#: The built-in optimisers need a budget of at least one initial population:
+#: populations x particles evaluations per stage (phf_optim.h).
+BUDGET_MAX = 2 ** 62
+
+
+def _check_budget(budget, s):
+    """budget (evaluations per stage) against the run's populations x
+    particles, which the built-in optimisers need at least (the core's
+    phf_plan refuses less with a bare "argument out of range")."""
+    pops, parts = s.opt.populations, s.opt.particles
+    least = pops * parts
+    if isinstance(budget, bool) or not isinstance(budget, int):
+        raise ValueError("budget: must be an integer number of fitness evaluations per stage (or None for no "
+                         "budget), got %r" % (budget,))
+    if budget < least:
+        raise ValueError("budget: must be at least populations x particles = %d x %d = %d fitness evaluations per "
+                         "stage (planner.populations, planner.particles: one initial population), or None for no "
+                         "budget; got %d" % (pops, parts, least, budget))
+    if budget > BUDGET_MAX:
+        raise ValueError("budget: must be <= %d, got %d" % (BUDGET_MAX, budget))
+    return budget
+
+
+def _warm_waypoints(warm_start):
+    """The waypoints of a warm start, checked: a previous plan dict (its
+    `waypoints`; of a G2 plan those listed in `leg_waypoints`, the ones the
+    optimiser placed) or a list of [x, y, heading, m] (or [x, y, heading,
+    m, kappa]) lists, start first, goal last.  ValueError "warm_start...:
+    reason" on anything else."""
+    what = "warm_start"
+    if isinstance(warm_start, dict):
+        if "waypoints" not in warm_start:
+            raise ValueError('warm_start: expected a previous plan (a phf-plan/1 dict with "waypoints") or a list '
+                             'of [x, y, heading, m] waypoints; got a dict without "waypoints" (keys: %s)'
+                             % (", ".join(sorted(map(str, warm_start))) or "none"))
+        wps, what = warm_start["waypoints"], "warm_start.waypoints"
+        legs = warm_start.get("leg_waypoints")
+        if isinstance(wps, (list, tuple)) and isinstance(legs, (list, tuple)) and legs and \
+                all(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < len(wps) for i in legs) and \
+                len(legs) < len(wps):
+            wps = [wps[i] for i in legs]          # G2: the legs' ends, not the junctions inside them
+    else:
+        wps = warm_start
+    if isinstance(wps, (str, bytes)) or not hasattr(wps, "__len__") or not hasattr(wps, "__getitem__"):
+        raise ValueError("%s: expected a list of [x, y, heading, m] waypoints (start first, goal last), got %s"
+                         % (what, type(wps).__name__))
+    if not 2 <= len(wps) <= L.MAX_WAYPOINTS:
+        raise ValueError("%s: 2 .. %d waypoints expected (start first, goal last), got %d"
+                         % (what, L.MAX_WAYPOINTS, len(wps)))
+    out = []
+    for i, w in enumerate(wps):
+        sub = "%s[%d]" % (what, i)
+        if isinstance(w, (str, bytes, dict)) or not hasattr(w, "__len__") or len(w) not in (4, 5):
+            raise ValueError("%s: expected [x, y, heading, m] (4 numbers, or 5 with kappa), got %r" % (sub, w))
+        vals = []
+        for v in w:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) and not hasattr(v, "__float__"):
+                raise ValueError("%s: expected numbers, got %r" % (sub, w))
+            v = float(v)
+            if not math.isfinite(v):
+                raise ValueError("%s: not finite: %r" % (sub, w))
+            vals.append(v)
+        if not vals[3] > 0:
+            raise ValueError("%s: the tangent modulus m (4th number) must be > 0, got %r" % (sub, w))
+        out.append(vals)
+    return out
+
+
 def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None, warm_start=None,
          uniform_start=None):
     """Plans a scenario (dict, path or ScenarioSpec) and returns the
     phf-plan/1 dict.
 
     seed, optimizer: override planner.seed / planner.optimizer.  budget:
-    fitness evaluations allowed for each optimisation stage (None: as many
-    as the generations take).  dt: step of the per-UAV samples, s.
+    fitness evaluations allowed for each optimisation stage, at least
+    populations x particles (None: as many as the generations take).  dt:
+    step of the per-UAV samples, s.
     progress: optional callable(stage, generation, evaluations, best) called
     after every generation; a true return value stops the run (the best plan
     so far is returned, with "stopped": true).  warm_start: a previous plan
-    dict (its waypoints seed the optimiser).  uniform_start: True draws
+    dict (its waypoints seed the optimiser) or a list of [x, y, heading, m]
+    waypoints; it is used only when its count matches this scenario's graph
+    path (a RuntimeWarning says when it is not).  uniform_start: True draws
     each stage's initial population uniformly, as the paper does
     (phf_plan_settings.uniform_start; default False: one heuristic particle).
 
@@ -145,7 +216,7 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
     if seed is not None:
         s.seed = _check_int(seed, "seed", 0, 2 ** 64 - 1)
     if budget is not None:
-        s.max_evaluations = _check_int(budget, "budget", 0, 2 ** 62)
+        s.max_evaluations = _check_budget(budget, s)
     if uniform_start is not None:
         if not isinstance(uniform_start, (bool, int)) or uniform_start not in (0, 1):
             raise ValueError("uniform_start: must be True or False, got %r" % (uniform_start,))
@@ -175,10 +246,8 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
         s.progress = L.PROGRESS_FN(on_progress)
     warm = None
     if warm_start is not None:
-        wps = warm_start["waypoints"] if isinstance(warm_start, dict) else warm_start
-        if not 0 < len(wps) <= L.MAX_WAYPOINTS:
-            raise ValueError("warm_start: 1 .. %d waypoints expected, got %d" % (L.MAX_WAYPOINTS, len(wps)))
-        warm = (L.Waypoint * len(wps))(*[L.Waypoint(*map(float, w)) for w in wps])
+        wps = _warm_waypoints(warm_start)
+        warm = (L.Waypoint * len(wps))(*[L.Waypoint(*w) for w in wps])
         s.warm_start = ctypes.cast(warm, ctypes.POINTER(L.Waypoint))
         s.n_warm_start = len(wps)
 
@@ -212,7 +281,15 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
         else:
             message = "no path: %s (%s)" % (status_str(st), status_name(st))
     else:
-        raise error_for(st, "phf_plan")
+        err = error_for(st, "phf_plan")
+        if st == STATUS_CODES["PHF_E_BAD_ARG"] and budget is not None:
+            err.args = (err.args[0] + " (budget %d may be too small for optimizer %s)" % (budget, used_name),)
+        raise err
+    if warm is not None and res is not None and res.n_waypoints >= 2 and res.n_waypoints != len(warm):
+        import warnings
+        warnings.warn("warm_start: %d waypoints, but this scenario's graph path has %d: not used (a warm start "
+                      "is used only when its count matches)" % (len(warm), res.n_waypoints), RuntimeWarning,
+                      stacklevel=2)
     return _plan_dict(spec, s, res, feasible, message, kmax, used_name, dt)
 
 
