@@ -337,3 +337,22 @@ def test_g2_warm_start_takes_the_legs_ends():
         warnings.simplefilter("error")
         p = phf.plan(doc, warm_start=g2, budget=300)
     assert p["planner"]["continuity"] == "G2"
+
+
+def test_kappa_max_takes_a_scenario_or_a_formation():
+    doc = paper()
+    k = phf.kappa_max(doc["formation"])
+    assert abs(k - 0.45) < 1e-12
+    assert phf.kappa_max(doc) == k
+    assert phf.kappa_max(SCENARIOS / "paper-pose1.json") == k
+    assert phf.kappa_max(str(SCENARIOS / "paper-pose1.json")) == k
+    assert phf.kappa_max(phf.read_scenario(doc)) == k
+    assert phf.kappa_max(doc, detail=True)[1]["slot"] == 1
+    with pytest.raises(TypeError, match="expected a formation .* or a scenario .*, got list"):
+        phf.kappa_max([1, 2])
+    with pytest.raises(ValueError, match=r"^formation.safety_radius: missing \(required\)"):
+        phf.kappa_max({"slots": [[0, 0]]})
+    bad = paper()
+    del bad["format"]
+    with pytest.raises(ValueError, match=r"^format: missing \(required\)"):
+        phf.kappa_max(bad)

@@ -7,6 +7,7 @@ east, y north; formation frame x forward, y left.  See doc/PYTHON.md.
 """
 import ctypes
 import math
+import os
 
 import numpy as np
 
@@ -135,12 +136,26 @@ def _formation_status_message(f):
     return None if st == 0 else status_str(st)
 
 
+def _is_scenario(d):
+    return isinstance(d, (ScenarioSpec, str, bytes, os.PathLike)) or hasattr(d, "read") or \
+        (isinstance(d, dict) and ("format" in d or "formation" in d))
+
+
 def formation(d):
-    """A formation dict in the FORMATS.md shape -> phf_formation (ctypes).
-    Raises ValueError ("formation.slots[1]: ...") on a bad one."""
+    """The phf_formation (ctypes) of a FORMATS.md formation dict, or of a
+    scenario (a phf-scenario/1 dict, path, file or ScenarioSpec: its
+    `formation`).  Raises ValueError ("formation.slots[1]: ...") on a bad
+    one, TypeError for anything else."""
     _need("formation")
     if isinstance(d, L.Formation):
         return d
+    if isinstance(d, ScenarioSpec):
+        return d.c.formation
+    if _is_scenario(d):
+        return read_scenario(d).c.formation
+    if not isinstance(d, dict):
+        raise TypeError("expected a formation (a dict with slots, safety_radius, speed, uav) or a scenario "
+                        "(a phf-scenario/1 dict, path or ScenarioSpec), got %s" % type(d).__name__)
     return _scenario.read_formation(d, "formation", _formation_status_message)
 
 
@@ -153,6 +168,8 @@ def _detail_dict(d):
 def kappa_max(formation_, exact=False, detail=False):
     """The formation's curvature bound, 1/km: the paper's Eq. 18
     (exact=False) or the exact bound of the unlinearised speeds (exact=True).
+    formation_: a formation dict, or a scenario (dict, path or ScenarioSpec)
+    whose formation is taken, as formation() reads them.
     With detail=True returns (kappa, detail dict: slot, limit, turn_sign,
     kappa_turn, kappa_speed).  A formation whose speed is outside a UAV's
     band raises InfeasibleError (with .detail)."""
