@@ -356,3 +356,71 @@ def test_kappa_max_takes_a_scenario_or_a_formation():
     del bad["format"]
     with pytest.raises(ValueError, match=r"^format: missing \(required\)"):
         phf.kappa_max(bad)
+
+
+# ---- every broken constraint of an infeasible plan ----------------------------------------
+def _trial_infeasible():
+    """The trial's case: paper pose 1 with turn_rate_max 0.01 rad/s; the
+    message names the core's first find (the area), but the path also runs
+    through obstacles[7], over kappa_max and over every UAV's turn rate."""
+    doc = paper()
+    doc["formation"]["uav"]["turn_rate_max"] = 0.01
+    return doc
+
+
+def test_infeasible_plan_lists_every_broken_constraint_at_its_worst():
+    doc = _trial_infeasible()
+    p = phf.plan(doc)
+    assert p["status"] == "infeasible" and p["message"].startswith("area: ")
+    v = {x["constraint"]: x for x in p["violations"]}
+    assert list(v) == ["clearance", "area", "curvature", "turn_rate"]
+    rep = verify_plan(p, doc)              # independent: dense samples, finite differences
+    assert v["clearance"]["obstacles"] == sorted({int(m.split("obstacles[")[1].split("]")[0])
+                                                  for m in rep.violations if "obstacles[" in m})
+    assert 7 in v["clearance"]["obstacles"] and v["clearance"]["obstacle"] in v["clearance"]["obstacles"]
+    assert v["clearance"]["value"] < 0 < v["clearance"]["by"]          # signed: inside obstacles[7]
+    assert abs(v["area"]["value"] - rep.min_area_slack) < 1e-6 and v["area"]["value"] <= rep.min_area_slack
+    assert abs(v["curvature"]["value"] - rep.max_abs_curvature) < 1e-6 * rep.max_abs_curvature
+    assert v["curvature"]["value"] <= max(s["max_abs_curvature"] for s in p["segments"])
+    assert v["curvature"]["limit"] == p["kappa_max"] == 0.08
+    broken = [i for i, u in enumerate(rep.uavs) if u.turn_rate_max > 0.01]
+    assert v["turn_rate"]["slots"] == broken == [0, 1, 2]
+    worst = max(u.turn_rate_max for u in rep.uavs)          # finite differences: a little high at joints
+    assert abs(v["turn_rate"]["value"] - worst) < 1e-3 * worst
+    certified = max(u["max_abs_turn_rate"] for u in p["uavs"])
+    assert v["turn_rate"]["value"] <= certified <= v["turn_rate"]["value"] * (1 + 2e-6)
+    for x in p["violations"]:
+        assert abs(x["by"] - abs(x["value"] - x["limit"])) < 1e-12 and x["by"] > 0
+        assert 0 <= x["segment"] < len(p["segments"]) and 0 <= x["t"] <= 1
+        assert x["message"].startswith(x["constraint"].replace("_", " "))
+        assert ", segment %d at t = " % x["segment"] in x["message"]
+        assert json.loads(json.dumps(x)) == x
+    # the message's own constraint is there, at a value at least as bad
+    assert v["area"]["by"] >= float(p["message"].split("(by ")[1].split(" km")[0]) - 1e-3
+
+
+def test_feasible_plans_and_plans_without_a_path_have_no_violations(plan1):
+    assert "violations" not in plan1
+    slow = paper()
+    slow["formation"]["speed"] = 70.0
+    assert "violations" not in phf.plan(slow)
+
+
+def test_a_speed_violation_names_every_uav():
+    doc = paper()
+    doc["formation"]["uav"] = [dict(doc["formation"]["uav"]) for _ in range(3)]
+    doc["formation"]["uav"][1]["speed_max"] = 104.0     # kappa_max 0.102, which the path breaks
+    doc["formation"]["uav"][2]["speed_max"] = 105.0
+    doc["planner"].update(generations=5)
+    p = phf.plan(doc)
+    assert p["status"] == "infeasible" and p["message"].startswith("curvature: ")
+    v = {x["constraint"]: x for x in p["violations"]}
+    assert list(v) == ["clearance", "curvature", "speed_max"] and v["speed_max"]["slots"] == [1, 2]
+    assert v["speed_max"]["message"].startswith("maximum speed of UAV 1: ")
+    rep = verify_plan(p, doc)
+    hi = [i for i, u in enumerate(p["uavs"]) if u["speed_range"][1] > doc["formation"]["uav"][i]["speed_max"]]
+    assert v["speed_max"]["slots"] == hi and v["speed_max"]["slot"] in hi
+    excess = {i: p["uavs"][i]["speed_range"][1] - doc["formation"]["uav"][i]["speed_max"] for i in hi}
+    assert v["speed_max"]["slot"] == max(excess, key=excess.get)
+    assert abs(v["speed_max"]["by"] - max(excess.values())) < 2e-6 * 110     # the range is certified to 1e-6
+    assert abs(rep.uavs[v["speed_max"]["slot"]].speed_max - v["speed_max"]["value"]) < 2e-4 * 100

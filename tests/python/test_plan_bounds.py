@@ -125,8 +125,10 @@ def test_cli_writes_the_same_document_for_an_infeasible_plan(tmp_path):
     assert cli["status"] == p["status"] == "infeasible" and cli["segments"] == p["segments"] != []
     assert [(u["speed_range"], u["max_abs_turn_rate"]) for u in cli["uavs"]] == \
         [(u["speed_range"], u["max_abs_turn_rate"]) for u in p["uavs"]]
-    # the whole document, the message of a curvature break ("magnitude ...") included
+    # the whole document, the message of a curvature break ("magnitude ...") included; the
+    # bindings add only the list of every broken constraint (doc/PYTHON.md)
     assert p["message"].startswith("curvature: magnitude 0.452")
+    assert [v["constraint"] for v in p.pop("violations")] == ["curvature"]
     assert cli == p
 
 

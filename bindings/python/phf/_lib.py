@@ -261,6 +261,11 @@ class ThreatMap(ctypes.Structure):
                 ("n_radars", c_int), ("radar", Radar * MAX_RADARS)]
 
 
+class CurveCheck(ctypes.Structure):
+    _fields_ = [("verdict", c_int), ("lower", real), ("upper", real), ("rect", c_int), ("t", real),
+                ("pieces", c_int)]
+
+
 # ---- phf_delaunay.h ---------------------------------------------------------------
 class _DelaunayWork(ctypes.Structure):
     _fields_ = [("scale", real * 2), ("mark", c_int * DT_MAX_TRIANGLES),
@@ -404,6 +409,11 @@ class PlanResult(ctypes.Structure):
 
 
 # ---- phf_verify.h ------------------------------------------------------------------
+class Check(ctypes.Structure):
+    _fields_ = [("ok", c_int), ("which", c_int), ("t", real), ("value", real), ("limit", real),
+                ("decided", c_int)]
+
+
 class UavExtrema(ctypes.Structure):
     _fields_ = [("speed_lo_cert", real), ("speed_lo", real), ("speed_hi", real), ("speed_hi_cert", real),
                 ("turn_rate", real), ("turn_rate_cert", real), ("t_speed_lo", real), ("t_speed_hi", real),
@@ -446,7 +456,8 @@ C_STRUCTS = {
     "OptResult": "phf_opt_result", "Pose": "phf_pose", "Scenario": "phf_scenario", "Waypoint": "phf_waypoint",
     "PlanSettings": "phf_plan_settings", "SegmentInfo": "phf_segment_info", "PlanCost": "phf_plan_cost",
     "Joint": "phf_joint", "PlanViolation": "phf_plan_violation", "PlanResult": "phf_plan_result",
-    "UavExtrema": "phf_uav_extrema", "UavSample": "phf_uav_sample",
+    "UavExtrema": "phf_uav_extrema", "UavSample": "phf_uav_sample", "CurveCheck": "phf_curve_check",
+    "Check": "phf_check",
 }
 
 #: Structs another layout query must exist for before the module is usable:
@@ -482,6 +493,9 @@ PROTOTYPES = {
     "phf_point_area_slack": (c_int, [P(ThreatMap), Vec2, P(real)]),
     "phf_constraint_str": (ctypes.c_char_p, [c_int]),
     "phf_verify_uav_extrema": (c_int, [P(Vec2), Vec2, real, real, P(UavExtrema)]),
+    "phf_verify_curvature": (c_int, [P(Vec2), real, P(Check)]),
+    "phf_bezier_clearance": (c_int, [P(ThreatMap), P(Vec2), c_int, real, c_int, P(CurveCheck)]),
+    "phf_bezier_min_distance": (c_int, [P(ThreatMap), P(Vec2), c_int, real, c_int, P(CurveCheck)]),
     "phf_delaunay_build": (c_int, [P(Delaunay), P(Vec2), c_int]),
     "phf_delaunay_validate": (c_int, [P(Delaunay)]),
     "phf_floyd_warshall": (c_int, [c_int, P(real), P(Apsp)]),

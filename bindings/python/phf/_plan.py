@@ -50,21 +50,134 @@ def violation_message(r):
     magnitude 0.112 rad/s > limit 0.1 rad/s (by 0.012 rad/s), segment 2 at
     t = 0.4300, near (45.2, 30.1) km"."""
     v = r.violation
-    lower = v.which in (3, 5, 6)
-    unit = _UNITS.get(v.which, "km")
-    msg = _constraint_str(v.which)
-    if v.slot >= 0:
-        msg += " of UAV %d" % v.slot
-    if v.which == 5 and v.obstacle >= 0:
-        msg += " from obstacles[%d]" % v.obstacle
-    absolute = v.which in (1, 4)          # curvature and turn rate are limited in magnitude
-    value = abs(v.value) if absolute else v.value
+    return _message(v.which, v.slot, v.obstacle, v.value, v.limit, v.segment, v.t, (v.where.x, v.where.y))
+
+
+def _message(which, slot, obstacle, value, limit, segment, t, where):
+    lower = which in (3, 5, 6)
+    unit = _UNITS.get(which, "km")
+    msg = _constraint_str(which)
+    if slot >= 0:
+        msg += " of UAV %d" % slot
+    if which == 5 and obstacle >= 0:
+        msg += " from obstacles[%d]" % obstacle
+    absolute = which in (1, 4)          # curvature and turn rate are limited in magnitude
+    value = abs(value) if absolute else value
     msg += ": %s%.6g %s %s limit %.6g %s (by %.3g %s)" % ("magnitude " if absolute else "", value, unit,
-                                                          "<" if lower else ">", v.limit, unit,
-                                                          v.limit - value if lower else value - v.limit, unit)
-    if v.segment >= 0:
-        msg += ", segment %d at t = %.4f" % (v.segment, v.t)
-    return msg + ", near (%.4g, %.4g) km" % (v.where.x, v.where.y)
+                                                          "<" if lower else ">", limit, unit,
+                                                          limit - value if lower else value - limit, unit)
+    if segment >= 0:
+        msg += ", segment %d at t = %.4f" % (segment, t)
+    return msg + ", near (%.4g, %.4g) km" % where
+
+
+#: phf_constraint -> the name of its class in plan["violations"], in the
+#: order the core checks them (phf_plan.c verify_segment).
+CONSTRAINTS = {5: "clearance", 6: "area", 1: "curvature", 2: "speed_max", 3: "speed_min", 4: "turn_rate"}
+CHECK_DEPTH = 20            # the core's depth for its final clearance and area verdicts
+VERDICT_SLACK = 1e-12       # the core's verdicts loosen a limit by this (relative), phf_verify.h
+
+
+def _area_min_slack(ctrl, area):
+    """(min over t in [0, 1] of the area slack, t): the slack is the least of
+    four sides' distances, each a quintic in t, so its minimum is at an end
+    or where a side's derivative vanishes."""
+    import numpy as np
+    from numpy.polynomial import polynomial as P
+    c = np.asarray(ctrl, dtype=float)
+    n = len(c) - 1
+    coef = np.zeros((n + 1, 2))            # Bernstein -> power basis
+    for i in range(n + 1):
+        basis = P.polymul(P.polypow([0.0, 1.0], i), P.polypow([1.0, -1.0], n - i)) * math.comb(n, i)
+        coef[:len(basis)] += np.outer(basis, c[i])
+    best = (math.inf, 0.0)
+    for axis, lo, hi in ((0, area[0], area[2]), (1, area[1], area[3])):
+        poly = coef[:, axis]
+        ts = [0.0, 1.0] + [z.real for z in P.polyroots(P.polyder(poly)) if abs(z.imag) < 1e-9 and 0 < z.real < 1]
+        for t in ts:
+            x = float(P.polyval(t, poly))
+            best = min(best, (min(x - lo, hi - x), float(t)))
+    return best
+
+
+def _violations(sc, r, kmax, ext):
+    """Every broken constraint class of an infeasible plan, each at its worst
+    value over the whole path: a list of dicts in the core's order (see
+    plan()).  ext: the per-UAV extrema of every segment (_extrema)."""
+    f, found = sc.formation, {}
+
+    def note(which, value, limit, excess, seg, t, slot=-1, obstacle=-1):
+        name = CONSTRAINTS[which]
+        v = found.setdefault(name, {"which": which, "excess": -math.inf, "slots": set(), "obstacles": set()})
+        if slot >= 0:
+            v["slots"].add(slot)
+        if obstacle >= 0:
+            v["obstacles"].add(obstacle)
+        if excess > v["excess"]:
+            v.update(excess=excess, value=value, limit=limit, segment=seg, t=t, slot=slot, obstacle=obstacle)
+
+    r_safe = f.safety_radius
+    one = L.ThreatMap()                   # one rectangle at a time: every obstacle the path breaks
+    for k in range(4):
+        one.area[k] = sc.map.area[k]
+    one.n_rects, one.n_radars = 1, 0
+    cc = L.CurveCheck()
+    for i in range(sc.map.n_rects):
+        one.rect[0] = sc.map.rect[i]
+        for k in range(r.n_segments):
+            p = r.segment[k].p
+            if LIB.fn("phf_bezier_clearance")(_byref(one), p, 6, r_safe, CHECK_DEPTH, _byref(cc)) == 0 and \
+                    cc.verdict == 1:
+                continue
+            if LIB.fn("phf_bezier_min_distance")(_byref(one), p, 6, 1e-9, L.c_int(24), _byref(cc)) == 0:
+                note(5, cc.upper, r_safe, r_safe - cc.upper, k, cc.t, obstacle=i)
+    ck = L.Check()
+    pm = L.Ph5Kmax()
+    for k in range(r.n_segments):
+        seg = r.segment[k]
+        slack, t = _area_min_slack([(q.x, q.y) for q in seg.p], list(sc.map.area))
+        if slack < 0:
+            note(6, slack, 0.0, -slack, k, t)
+        if LIB.fn("phf_verify_curvature")(seg.w, kmax, _byref(ck)) != 0 or not ck.ok:
+            if LIB.fn("phf_ph5_max_curvature")(_byref(seg), 1e-9, _byref(pm)) == 0:
+                note(1, pm.value, kmax, pm.value - kmax, k, pm.t_at)
+            else:
+                note(1, ck.value, kmax, abs(ck.value) - kmax, k, ck.t)
+    for u in range(f.n_slots):
+        lim = f.uav[u]
+        for k, e in enumerate(ext[u]):
+            if e is None:
+                continue
+            if e.speed_hi > lim.speed_max * (1 + VERDICT_SLACK):
+                note(2, e.speed_hi, lim.speed_max, e.speed_hi - lim.speed_max, k, e.t_speed_hi, slot=u)
+            if e.speed_lo < lim.speed_min * (1 - VERDICT_SLACK):
+                note(3, e.speed_lo, lim.speed_min, lim.speed_min - e.speed_lo, k, e.t_speed_lo, slot=u)
+            if e.turn_rate > lim.turn_rate_max * (1 + VERDICT_SLACK):
+                note(4, e.turn_rate, lim.turn_rate_max, e.turn_rate - lim.turn_rate_max, k, e.t_turn_rate, slot=u)
+    v = r.violation                       # the core's own finding is always there
+    name = CONSTRAINTS.get(v.which)
+    if name is not None and name not in found:
+        note(v.which, v.value, v.limit, abs(v.value - v.limit), v.segment, v.t, slot=v.slot, obstacle=v.obstacle)
+    out = []
+    for which, name in CONSTRAINTS.items():
+        if name not in found:
+            continue
+        v = found[name]
+        w = L.Vec2()
+        if not (0 <= v["segment"] < r.n_segments and
+                LIB.fn("phf_ph5_position")(_byref(r.segment[v["segment"]]), v["t"], _byref(w)) == 0):
+            w = L.Vec2(0.0, 0.0)
+        item = {"constraint": name, "value": _num(abs(v["value"]) if which in (1, 4) else v["value"]),
+                "limit": _num(v["limit"]), "by": _num(max(0.0, v["excess"])), "unit": _UNITS.get(which, "km"),
+                "segment": v["segment"], "t": _num(v["t"]), "where": [_num(w.x), _num(w.y)]}
+        if which in (2, 3, 4):
+            item["slot"], item["slots"] = v["slot"], sorted(v["slots"])
+        if which == 5:
+            item["obstacle"], item["obstacles"] = v["obstacle"], sorted(v["obstacles"])
+        item["message"] = _message(which, v["slot"], v["obstacle"], v["value"], v["limit"], v["segment"], v["t"],
+                                   (w.x, w.y))
+        out.append(item)
+    return out
 
 
 def _formation_message(f, err):
@@ -94,17 +207,26 @@ def _samples(r, f, slot, dt):
 EXTREMA_TOL = 1e-6
 
 
-def _uav_bounds(r, f, slot):
+def _extrema(r, f, slot):
+    """phf_verify_uav_extrema of every segment for one UAV: a list of
+    UavExtrema (None where the call failed)."""
+    out = []
+    for k in range(r.n_segments if r is not None else 0):
+        e = L.UavExtrema()
+        st = LIB.fn("phf_verify_uav_extrema")(r.segment[k].w, f.slot[slot], f.speed, EXTREMA_TOL, _byref(e))
+        out.append(e if st == 0 else None)
+    return out
+
+
+def _uav_bounds(r, f, slot, ext=None):
     """Certified over every segment: (speed_min, speed_max, max |turn rate|),
     or None when there is no path or a segment cannot be bounded within the
-    tolerance (as the CLI)."""
+    tolerance (as the CLI).  ext: _extrema(r, f, slot), when at hand."""
     if r is None or r.n_segments < 1:
         return None
     lo = hi = om = None
-    e = L.UavExtrema()
-    for k in range(r.n_segments):
-        if LIB.fn("phf_verify_uav_extrema")(r.segment[k].w, f.slot[slot], f.speed, EXTREMA_TOL, _byref(e)) != 0 \
-                or not e.converged:
+    for e in (_extrema(r, f, slot) if ext is None else ext):
+        if e is None or not e.converged:
             return None         # not bounded within the tolerance (maybe not at all: 1e300)
         lo = e.speed_lo_cert if lo is None else min(lo, e.speed_lo_cert)
         hi = e.speed_hi_cert if hi is None else max(hi, e.speed_hi_cert)
@@ -209,7 +331,11 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
     planner.optimizer included),
     PhfError when the library rejects the scenario.  A scenario with no path
     (blocked start, unreachable goal, a formation that cannot fly) gives a
-    plan with status "infeasible" and a message, as the CLI does."""
+    plan with status "infeasible" and a message, as the CLI does.  An
+    infeasible plan with a path also has "violations" (the bindings' own
+    key; phf-plan does not write it): every broken constraint class, each
+    at its worst over the path, where the message names the core's first
+    find (doc/PYTHON.md)."""
     _need("plan")
     spec = scenario if isinstance(scenario, ScenarioSpec) else read_scenario(scenario)
     s = L.PlanSettings.from_buffer_copy(spec.settings)
@@ -352,14 +478,19 @@ def _plan_dict(spec, s, r, feasible, message, kmax, optimizer, dt):
         out["kappa_max_exact"] = _num(r.kappa_max_exact)
         out["stopped"] = bool(r.stopped)
     uavs = []
+    ext = [_extrema(r, f, i) for i in range(f.n_slots)]
     for i in range(f.n_slots):
         samples = _samples(r, f, i, dt) if (r is not None and n_wp >= 2) else []
         u = {"slot": i, "offset": [f.slot[i].x, f.slot[i].y]}
-        bounds = _uav_bounds(r, f, i)
+        bounds = _uav_bounds(r, f, i, ext[i])
         if bounds is not None:          # extra keys: certified over the whole path
             u["speed_range"] = [_num(bounds[0]), _num(bounds[1])]
             u["max_abs_turn_rate"] = _num(bounds[2])
         u["samples"] = [[_num(v) for v in row] for row in samples]
         uavs.append(u)
     out["uavs"] = uavs
+    if not feasible and r is not None and r.n_segments > 0:
+        # Bindings only (phf-plan does not write it): every broken constraint
+        # class at its worst, where the message names the core's first find.
+        out["violations"] = _violations(spec.c, r, kmax, ext)
     return out
