@@ -1,5 +1,14 @@
 #!/usr/bin/env python3
-"""Figures of the seed paper's experiments, drawn from phf.plan() results.
+"""Figures of a plan, and of the seed paper's experiments, drawn from phf.plan() results.
+
+Your own scenario and plan (any phf-scenario/1 and phf-plan/1 JSON; the plan
+from `phf-plan S -o P` or `json.dump(phf.plan(S), ...)`; without --plan the
+scenario is planned here):
+
+    python3 examples/plots.py --scenario S.json [--plan P.json] [-o paths.png]
+                              [--kinematics kin.png] [--curvature curv.png] [--dt 0.5]
+
+The paper's figures:
 
     PYTHONPATH=bindings/python python3 examples/plots.py [OUTDIR] [--seeds N] [--poses 1 2 3 4]
 
@@ -74,9 +83,18 @@ def draw_threats(ax, sc):
         ax.plot(*r["center"], marker="^", color="darkgoldenrod", ms=5)
 
 
-def finish_map(ax, sc):
-    """Area limits, equal axes in km, one legend entry per label beside the map."""
+def finish_map(ax, sc, plan=None):
+    """Area limits (widened to a path that leaves the area), equal axes in
+    km, one legend entry per label beside the map."""
     x0, y0, x1, y1 = sc["area"]
+    if plan is not None and plan["segments"]:
+        c = np.concatenate([np.asarray(s["bezier"], dtype=float) for s in plan["segments"]])
+        pad = 0.02 * max(x1 - x0, y1 - y0)
+        if c[:, 0].min() < x0 or c[:, 1].min() < y0 or c[:, 0].max() > x1 or c[:, 1].max() > y1:
+            x0, y0 = min(x0, c[:, 0].min() - pad), min(y0, c[:, 1].min() - pad)
+            x1, y1 = max(x1, c[:, 0].max() + pad), max(y1, c[:, 1].max() + pad)
+            ax.add_patch(Rectangle(sc["area"][:2], sc["area"][2] - sc["area"][0], sc["area"][3] - sc["area"][1],
+                                   fill=False, edgecolor="red", ls="--", lw=1, label="area"))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -121,7 +139,8 @@ def draw_scenario(ax, sc, plan, inset=False):
     if inset:
         ax.set_aspect("equal")
         return
-    finish_map(ax, sc)
+    mark_violations(ax, plan)
+    finish_map(ax, sc, plan)
 
 
 def sharpest_point(plan):
@@ -173,12 +192,54 @@ def fig_paths(sc, plan, out):
         ins.text(0.02, 0.98, "zoom on the sharpest turn, %.0f x %.0f km" % (2 * half, 2 * half), fontsize=7,
                  transform=ins.transAxes, va="top", bbox=dict(facecolor="white", alpha=0.8, lw=0))
         ax.indicate_inset_zoom(ins, edgecolor="0.3")
-    ax.set_title("%s: status %s, length %.1f km, max |kappa| %.3f <= kappa_max %.3f 1/km"
-                 % (sc.get("name", ""), plan["status"], plan["cost"]["length"],
-                    max((s["max_abs_curvature"] for s in plan["segments"]), default=0), plan["kappa_max"]))
+    title, bad = paths_title(sc, plan)
+    ax.set_title(title, color="firebrick" if bad else "black", fontsize=10 if bad else None)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
+
+
+def curvature_text(plan):
+    """"max |kappa| 0.140 > kappa_max 0.080 1/km": the largest certified
+    max_abs_curvature of the segments against kappa_max, "<=" only when it
+    holds."""
+    k = max((s["max_abs_curvature"] for s in plan["segments"]), default=0.0)
+    kmax = plan["kappa_max"]
+    return "max |kappa| %.3f %s kappa_max %.3f 1/km" % (k, "<=" if k <= kmax else ">", kmax)
+
+
+def paths_title(sc, plan, width=110):
+    """(title, infeasible): the paths figure's title, with a second line
+    saying why an infeasible plan is (its message, cut to width)."""
+    name = sc.get("name", "") or plan.get("scenario", "")
+    title = "%s: status %s, length %.1f km, %s" % (name, plan["status"], plan["cost"]["length"],
+                                                   curvature_text(plan))
+    if plan["status"] == "ok":
+        return title, False
+    why = plan.get("message", "infeasible")
+    if len(why) > width:
+        why = why[:width - 3] + "..."
+    n = len(plan.get("violations", []))
+    if n > 1:
+        why += "\n%d constraint classes broken: %s (x on the map: each at its worst)" % (
+            n, ", ".join(v["constraint"] for v in plan["violations"]))
+    return "INFEASIBLE -- " + title + "\n" + why, True
+
+
+def mark_violations(ax, plan):
+    """An infeasible plan's broken constraints (phf.plan()'s "violations",
+    bindings only: each class at its worst) as red crosses on the map."""
+    for n, v in enumerate(plan.get("violations", [])):
+        x, y = v["where"]
+        if x is None or y is None:
+            continue
+        ax.plot(x, y, "x", color="red", ms=11, mew=2.5, zorder=8, label="broken constraint" if n == 0 else None)
+        what = v["constraint"].replace("_", " ")
+        if v.get("obstacle") is not None:
+            what += " obstacles[%d]" % v["obstacle"]
+        if v.get("slot") is not None:
+            what += " UAV %d" % v["slot"]
+        ax.annotate(what, (x, y), xytext=(6, 6), textcoords="offset points", fontsize=8, color="red", zorder=8)
 
 
 POSE_COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown"]
@@ -280,7 +341,10 @@ def fig_kinematics(sc, plan, out):
     axes[0].set_ylabel("speed (m/s)")
     axes[1].set_ylabel("turn rate (rad/s, > 0 left)")
     axes[1].set_xlabel("time t = s / V_f (s)")
-    axes[0].set_title("%s: each UAV's exact speed and turn rate along its own path" % sc.get("name", ""))
+    title = "%s: each UAV's exact speed and turn rate along its own path" % sc.get("name", "")
+    if plan["status"] != "ok":
+        title = "INFEASIBLE -- " + title + "\n" + plan.get("message", "infeasible")[:110]
+    axes[0].set_title(title, color="black" if plan["status"] == "ok" else "firebrick")
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
@@ -289,13 +353,69 @@ def fig_kinematics(sc, plan, out):
     plt.close(fig)
 
 
+def _read_json(path, what):
+    try:
+        return json.loads(Path(path).read_text())
+    except (OSError, ValueError) as exc:
+        raise SystemExit("plots.py: %s %s: %s" % (what, path, exc))
+
+
+def plot_one(args):
+    """--scenario S [--plan P]: the figures of one scenario's plan."""
+    try:
+        spec = phf.read_scenario(args.scenario)
+    except (OSError, ValueError) as exc:
+        raise SystemExit("plots.py: %s: %s" % (args.scenario, exc))
+    sc = spec.doc
+    if args.plan:
+        plan = _read_json(args.plan, "plan")
+        if not isinstance(plan, dict) or plan.get("format") != "phf-plan/1":
+            raise SystemExit("plots.py: %s: not a phf-plan/1 document" % args.plan)
+        if plan.get("scenario", "") != spec.name:
+            print("plots.py: warning: %s is a plan of scenario %r, %s is %r" % (args.plan, plan.get("scenario"),
+                                                                             args.scenario, spec.name),
+                  file=sys.stderr)
+    else:
+        plan = phf.plan(spec, dt=args.dt)
+    out = args.output or Path(args.scenario).stem + "_paths.png"
+    fig_paths(sc, plan, out)
+    written = [out]
+    if args.kinematics:
+        fig_kinematics(sc, plan, args.kinematics)
+        written.append(args.kinematics)
+    if args.curvature:
+        fig_curvature([(spec.name or Path(args.scenario).stem, sc, plan)], args.curvature)
+        written.append(args.curvature)
+    print("%s: %s, %.2f km, %s" % (spec.name or args.scenario, plan["status"], plan["cost"]["length"],
+                                   curvature_text(plan)))
+    if plan["status"] != "ok":
+        print("  " + plan.get("message", "infeasible"))
+        if plan.get("violations"):
+            print("  every broken constraint, at its worst:")
+            for v in plan["violations"]:
+                print("    " + v["message"])
+    print("written: " + ", ".join(str(w) for w in written))
+    return 0
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("outdir", nargs="?", default=str(REPO / "build" / "plots"), help="where the PNGs go")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 epilog="With --scenario: the figures of that scenario's plan; without: the paper's.")
+    ap.add_argument("outdir", nargs="?", default=str(REPO / "build" / "plots"),
+                    help="where the paper's PNGs go (without --scenario)")
     ap.add_argument("--poses", type=int, nargs="+", default=[1, 2, 3, 4], help="paper poses to plan")
     ap.add_argument("--seeds", type=int, default=5, help="seeds per optimiser in convergence.png")
-    ap.add_argument("--dt", type=float, default=0.5, help="per-UAV sample step, s")
+    ap.add_argument("--dt", type=float, default=0.5, help="per-UAV sample step, s (when planning here)")
+    ap.add_argument("--scenario", help="a phf-scenario/1 JSON file: plot its plan")
+    ap.add_argument("--plan", help="with --scenario: a phf-plan/1 JSON file of it (default: plan it here)")
+    ap.add_argument("-o", "--output", help="with --scenario: the paths figure (default: <scenario>_paths.png)")
+    ap.add_argument("--kinematics", help="with --scenario: also each UAV's speed and turn rate, to this PNG")
+    ap.add_argument("--curvature", help="with --scenario: also the curvature along the path, to this PNG")
     args = ap.parse_args(argv)
+    if args.scenario:
+        return plot_one(args)
+    if args.plan or args.output or args.kinematics or args.curvature:
+        ap.error("--plan, -o, --kinematics and --curvature go with --scenario")
     out = Path(args.outdir)
     out.mkdir(parents=True, exist_ok=True)
     results = []
