@@ -238,3 +238,189 @@ def test_verifier_catches(plan1, how):
     p, s = _broken(plan1, how)
     rep = verify_plan(p, s)
     assert not rep.ok, how
+
+
+# ---- settings the trial found missing or unchecked ------------------------------------
+TOOLS = os.environ.get("PHF_TEST_TOOLS")
+
+
+def _core_run(pose, seed, uniform, optimizer=None):
+    """The same plan by the core alone: tests/tools/phf_plan_run (the paper
+    scenario compiled into C, no JSON, no Python)."""
+    exe = Path(TOOLS or "") / "phf_plan_run"
+    if not TOOLS or not exe.exists():
+        pytest.skip("PHF_TEST_TOOLS/phf_plan_run not built (run `make test-python`)")
+    args = [str(exe), str(pose), str(seed), str(int(uniform))] + ([optimizer] if optimizer else [])
+    out = subprocess.run(args, capture_output=True, text=True, timeout=120, check=True).stdout
+    kv = dict(line.split(" ", 1) for line in out.splitlines())
+    assert kv["status"] == "PHF_OK"
+    return float(kv["fitness"]), int(kv["evaluations"]), kv["feasible"] == "1"
+
+
+@pytest.mark.parametrize("optimizer", ["mhpsga", "hpsga"])
+def test_uniform_start_changes_the_run_and_is_the_cores(plan1, optimizer):
+    """uniform_start (the paper's uniform initial populations, for the
+    README's MHPSGA / HPSGA comparison): the run differs from the default
+    one on paper pose 1 and is the core's own run with
+    phf_plan_settings.uniform_start = 1, bit for bit; set as a plan()
+    keyword or on the ScenarioSpec's settings."""
+    default = plan1 if optimizer == "mhpsga" else phf.plan(paper(), optimizer=optimizer)
+    uniform = phf.plan(paper(), optimizer=optimizer, uniform_start=True)
+    assert (uniform["cost"]["fitness"], uniform["evaluations"]) != \
+        (default["cost"]["fitness"], default["evaluations"])
+    assert uniform["status"] == "ok" and verify_plan(uniform, paper()).ok
+    spec = phf.read_scenario(paper())
+    spec.settings.uniform_start = 1
+    assert phf.plan(spec, optimizer=optimizer)["cost"] == uniform["cost"]
+    assert phf.plan(paper(), optimizer=optimizer, uniform_start=False)["cost"] == default["cost"]
+    fit, evals, ok = _core_run(1, 1, True, optimizer)
+    assert (fit, evals, ok) == (uniform["cost"]["fitness"], uniform["evaluations"], True)
+    fit, evals, ok = _core_run(1, 1, False, optimizer)
+    assert (fit, evals) == (default["cost"]["fitness"], default["evaluations"])
+    with pytest.raises(ValueError, match="uniform_start: must be True or False"):
+        phf.plan(paper(), uniform_start="yes")
+
+
+def test_budget_below_one_population_is_refused_by_name():
+    with pytest.raises(ValueError) as ei:
+        phf.plan(paper(), budget=5)
+    assert str(ei.value).startswith("budget: must be at least populations x particles = 5 x 20 = 100 fitness "
+                                    "evaluations per stage")
+    assert "got 5" in str(ei.value)
+    doc = paper()
+    doc["planner"].update(populations=2, particles=3)
+    with pytest.raises(ValueError, match=r"budget: must be at least populations x particles = 2 x 3 = 6 "):
+        phf.plan(doc, budget=5)
+    for bad in (0, -1, 1.5, True, "100"):
+        with pytest.raises(ValueError, match="^budget: "):
+            phf.plan(paper(), budget=bad)
+    p = phf.plan(doc, budget=6)                 # the least budget runs
+    assert p["evaluations"] <= 2 * 6 + 2 * 6
+
+
+def test_warm_start_shape_is_checked(plan1):
+    bad = [({"a": 1}, 'warm_start: expected a previous plan (a phf-plan/1 dict with "waypoints")'),
+           ([[1, 2, 3, 4]], "warm_start: 2 .. 16 waypoints expected (start first, goal last), got 1"),
+           ([[1, 2, 3], [1, 2, 3, 4]], "warm_start[0]: expected [x, y, heading, m]"),
+           ([[1, 2, 3, 4], [1, 2, "x", 4]], "warm_start[1]: expected numbers"),
+           ([[1, 2, 3, float("nan")], [1, 2, 3, 4]], "warm_start[0]: not finite"),
+           ([[1, 2, 3, 0], [1, 2, 3, 4]], "warm_start[0]: the tangent modulus m (4th number) must be > 0"),
+           ("abc", "warm_start: expected a list of"),
+           ({"waypoints": 5}, "warm_start.waypoints: expected a list of"),
+           ([[0, 0, 0, 1]] * 17, "warm_start: 2 .. 16 waypoints expected")]
+    for ws, msg in bad:
+        with pytest.raises(ValueError) as ei:
+            phf.plan(paper(), warm_start=ws)
+        assert str(ei.value).startswith(msg), (msg, str(ei.value))
+    # a well-formed warm start of another path is not silently dropped
+    with pytest.warns(RuntimeWarning, match="warm_start: 2 waypoints, but this scenario's graph path has %d: "
+                      "not used" % len(plan1["waypoints"])):
+        phf.plan(paper(), warm_start=[[12, 10, 0, 5], [105, 13, 0, 5]], budget=300)
+    # a plan's own waypoints, as a dict or a list, are used: no warning, and the run changes
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        a = phf.plan(paper(), warm_start=plan1, budget=300)
+        b = phf.plan(paper(), warm_start=plan1["waypoints"], budget=300)
+    assert a["cost"] == b["cost"] != phf.plan(paper(), budget=300)["cost"]
+
+
+def test_g2_warm_start_takes_the_legs_ends():
+    """A G2 plan's waypoints are every junction (three pieces a leg); its
+    leg_waypoints say which the optimiser placed: those warm-start a G2 run."""
+    doc = paper()
+    doc["planner"]["continuity"] = "G2"
+    g2 = phf.plan(doc, budget=300)
+    assert len(g2["leg_waypoints"]) < len(g2["waypoints"])
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        p = phf.plan(doc, warm_start=g2, budget=300)
+    assert p["planner"]["continuity"] == "G2"
+
+
+def test_kappa_max_takes_a_scenario_or_a_formation():
+    doc = paper()
+    k = phf.kappa_max(doc["formation"])
+    assert abs(k - 0.45) < 1e-12
+    assert phf.kappa_max(doc) == k
+    assert phf.kappa_max(SCENARIOS / "paper-pose1.json") == k
+    assert phf.kappa_max(str(SCENARIOS / "paper-pose1.json")) == k
+    assert phf.kappa_max(phf.read_scenario(doc)) == k
+    assert phf.kappa_max(doc, detail=True)[1]["slot"] == 1
+    with pytest.raises(TypeError, match="expected a formation .* or a scenario .*, got list"):
+        phf.kappa_max([1, 2])
+    with pytest.raises(ValueError, match=r"^formation.safety_radius: missing \(required\)"):
+        phf.kappa_max({"slots": [[0, 0]]})
+    bad = paper()
+    del bad["format"]
+    with pytest.raises(ValueError, match=r"^format: missing \(required\)"):
+        phf.kappa_max(bad)
+
+
+# ---- every broken constraint of an infeasible plan ----------------------------------------
+def _trial_infeasible():
+    """The trial's case: paper pose 1 with turn_rate_max 0.01 rad/s; the
+    message names the core's first find (the area), but the path also runs
+    through obstacles[7], over kappa_max and over every UAV's turn rate."""
+    doc = paper()
+    doc["formation"]["uav"]["turn_rate_max"] = 0.01
+    return doc
+
+
+def test_infeasible_plan_lists_every_broken_constraint_at_its_worst():
+    doc = _trial_infeasible()
+    p = phf.plan(doc)
+    assert p["status"] == "infeasible" and p["message"].startswith("area: ")
+    v = {x["constraint"]: x for x in p["violations"]}
+    assert list(v) == ["clearance", "area", "curvature", "turn_rate"]
+    rep = verify_plan(p, doc)              # independent: dense samples, finite differences
+    assert v["clearance"]["obstacles"] == sorted({int(m.split("obstacles[")[1].split("]")[0])
+                                                  for m in rep.violations if "obstacles[" in m})
+    assert 7 in v["clearance"]["obstacles"] and v["clearance"]["obstacle"] in v["clearance"]["obstacles"]
+    assert v["clearance"]["value"] < 0 < v["clearance"]["by"]          # signed: inside obstacles[7]
+    assert abs(v["area"]["value"] - rep.min_area_slack) < 1e-6 and v["area"]["value"] <= rep.min_area_slack
+    assert abs(v["curvature"]["value"] - rep.max_abs_curvature) < 1e-6 * rep.max_abs_curvature
+    assert v["curvature"]["value"] <= max(s["max_abs_curvature"] for s in p["segments"])
+    assert v["curvature"]["limit"] == p["kappa_max"] == 0.08
+    broken = [i for i, u in enumerate(rep.uavs) if u.turn_rate_max > 0.01]
+    assert v["turn_rate"]["slots"] == broken == [0, 1, 2]
+    worst = max(u.turn_rate_max for u in rep.uavs)          # finite differences: a little high at joints
+    assert abs(v["turn_rate"]["value"] - worst) < 1e-3 * worst
+    certified = max(u["max_abs_turn_rate"] for u in p["uavs"])
+    assert v["turn_rate"]["value"] <= certified <= v["turn_rate"]["value"] * (1 + 2e-6)
+    for x in p["violations"]:
+        assert abs(x["by"] - abs(x["value"] - x["limit"])) < 1e-12 and x["by"] > 0
+        assert 0 <= x["segment"] < len(p["segments"]) and 0 <= x["t"] <= 1
+        assert x["message"].startswith(x["constraint"].replace("_", " "))
+        assert ", segment %d at t = " % x["segment"] in x["message"]
+        assert json.loads(json.dumps(x)) == x
+    # the message's own constraint is there, at a value at least as bad
+    assert v["area"]["by"] >= float(p["message"].split("(by ")[1].split(" km")[0]) - 1e-3
+
+
+def test_feasible_plans_and_plans_without_a_path_have_no_violations(plan1):
+    assert "violations" not in plan1
+    slow = paper()
+    slow["formation"]["speed"] = 70.0
+    assert "violations" not in phf.plan(slow)
+
+
+def test_a_speed_violation_names_every_uav():
+    doc = paper()
+    doc["formation"]["uav"] = [dict(doc["formation"]["uav"]) for _ in range(3)]
+    doc["formation"]["uav"][1]["speed_max"] = 104.0     # kappa_max 0.102, which the path breaks
+    doc["formation"]["uav"][2]["speed_max"] = 105.0
+    doc["planner"].update(generations=5)
+    p = phf.plan(doc)
+    assert p["status"] == "infeasible" and p["message"].startswith("curvature: ")
+    v = {x["constraint"]: x for x in p["violations"]}
+    assert list(v) == ["clearance", "curvature", "speed_max"] and v["speed_max"]["slots"] == [1, 2]
+    assert v["speed_max"]["message"].startswith("maximum speed of UAV 1: ")
+    rep = verify_plan(p, doc)
+    hi = [i for i, u in enumerate(p["uavs"]) if u["speed_range"][1] > doc["formation"]["uav"][i]["speed_max"]]
+    assert v["speed_max"]["slots"] == hi and v["speed_max"]["slot"] in hi
+    excess = {i: p["uavs"][i]["speed_range"][1] - doc["formation"]["uav"][i]["speed_max"] for i in hi}
+    assert v["speed_max"]["slot"] == max(excess, key=excess.get)
+    assert abs(v["speed_max"]["by"] - max(excess.values())) < 2e-6 * 110     # the range is certified to 1e-6
+    assert abs(rep.uavs[v["speed_max"]["slot"]].speed_max - v["speed_max"]["value"]) < 2e-4 * 100
