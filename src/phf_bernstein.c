@@ -55,20 +55,17 @@ phf_status phf_bpoly_mul(const phf_bpoly *a, const phf_bpoly *b, phf_bpoly *out)
 phf_status phf_bpoly_elevate(const phf_bpoly *a, int degree, phf_bpoly *out)
 {
     phf_bpoly r;
-    int n, k, i;
+    int n, k;
     if (!a || !out) return PHF_E_NULL;
     if (a->degree < 0 || a->degree > PHF_BPOLY_MAX_DEGREE || degree < a->degree) return PHF_E_BAD_ARG;
     if (degree > PHF_BPOLY_MAX_DEGREE) return PHF_E_CAPACITY;
     r = *a;
-    for (n = a->degree; n < degree; ++n) {   /* one degree at a time */
-        phf_real next[PHF_BPOLY_MAX_DEGREE + 1];
-        next[0] = r.c[0];
-        next[n + 1] = r.c[n];
-        for (k = 1; k <= n; ++k) {
+    for (n = a->degree; n < degree; ++n) {   /* one degree at a time, in place from the top down */
+        r.c[n + 1] = r.c[n];
+        for (k = n; k >= 1; --k) {
             phf_real w = (phf_real)k / (phf_real)(n + 1);
-            next[k] = w * r.c[k - 1] + (PHF_R(1.0) - w) * r.c[k];
+            r.c[k] = w * r.c[k - 1] + (PHF_R(1.0) - w) * r.c[k];
         }
-        for (i = 0; i <= n + 1; ++i) r.c[i] = next[i];
         r.degree = n + 1;
     }
     *out = r;
@@ -78,16 +75,20 @@ phf_status phf_bpoly_elevate(const phf_bpoly *a, int degree, phf_bpoly *out)
 phf_status phf_bpoly_lincomb(phf_real sa, const phf_bpoly *a, phf_real sb, const phf_bpoly *b,
                              phf_bpoly *out)
 {
-    phf_bpoly ea, eb;
-    phf_status st;
+    phf_bpoly low;   /* the operand of lower degree, raised (one temporary: a small frame) */
+    const phf_bpoly *ea = a, *eb = b;
+    phf_status st = PHF_OK;
     int n, i;
     if (!a || !b || !out) return PHF_E_NULL;
-    if (a->degree < 0 || b->degree < 0) return PHF_E_BAD_ARG;
+    if (a->degree < 0 || b->degree < 0 || a->degree > PHF_BPOLY_MAX_DEGREE || b->degree > PHF_BPOLY_MAX_DEGREE)
+        return PHF_E_BAD_ARG;
     n = a->degree > b->degree ? a->degree : b->degree;
-    if ((st = phf_bpoly_elevate(a, n, &ea)) != PHF_OK) return st;
-    if ((st = phf_bpoly_elevate(b, n, &eb)) != PHF_OK) return st;
+    if (a->degree < n) { st = phf_bpoly_elevate(a, n, &low); ea = &low; }
+    else if (b->degree < n) { st = phf_bpoly_elevate(b, n, &low); eb = &low; }
+    if (st != PHF_OK) return st;
+    /* Element by element: out may be a or b. */
     out->degree = n;
-    for (i = 0; i <= n; ++i) out->c[i] = sa * ea.c[i] + sb * eb.c[i];
+    for (i = 0; i <= n; ++i) out->c[i] = sa * ea->c[i] + sb * eb->c[i];
     return PHF_OK;
 }
 
@@ -132,6 +133,39 @@ static phf_real max_coeff(const phf_bpoly *p)
     return m;
 }
 
+/* Coefficients of an upper bound of p on an interval that contains
+ * [t0, t1] (0 <= t0 < t1 <= 1, both multiples of 2^-40 as phf_bpoly_max
+ * makes them), rounding included: for every j, out.c[j] >= the exact
+ * Bernstein coefficient j of p on that interval, so max_j out.c[j] >= p(t)
+ * for every t in [t0, t1].  Why it holds (u = PHF_UNIT_ROUNDOFF, n the
+ * degree, R the exact restriction, |q| the polynomial of the |c_k|):
+ *  - the two de Casteljau passes run on h_k = c_k + K'|c_k| (K' =
+ *    (7n + 4) u; computed, h_k >= c_k + K|c_k| with K = (7n + 2) u, since
+ *    the two roundings of the raise lose at most 2u |c_k|);
+ *  - t1 is dyadic, so 1 - t1 is exact and the first pass's levels round
+ *    3 times each (two products, a sum); the second pass runs at tau =
+ *    fl(t0 / t1) lowered by 2 ulp, so tau t1 <= t0 exactly (the interval
+ *    [tau t1, t1] contains [t0, t1]: no gap between neighbouring pieces),
+ *    and 1 - tau rounds by at most u relative, one more per level;
+ *  - a restricted coefficient is a sum over de Casteljau paths of c_k
+ *    times weights >= 0, each path through at most n levels per pass, so
+ *    it carries at most 7n factors (1 + d), |d| <= u, and the computed
+ *    coefficient is within gamma_7n R(|h|)_j of R(h)_j (gamma_m =
+ *    m u / (1 - m u));
+ *  - R(h)_j >= R(p)_j + K R(|p|)_j and R(|h|)_j <= (1 + 2K) R(|p|)_j, so
+ *    out.c[j] >= R(p)_j + (K - gamma_7n (1 + 2K)) R(|p|)_j >= R(p)_j.
+ * Assumes no underflow (a subnormal intermediate breaks the (1 + d)
+ * model). */
+static void restrict_upper(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly *out)
+{
+    int n = p->degree, i;
+    phf_real raise = (phf_real)(7 * n + 4) * PHF_UNIT_ROUNDOFF;
+    out->degree = n;
+    for (i = 0; i <= n; ++i) out->c[i] = p->c[i] + raise * phf_fabs(p->c[i]);
+    if (t1 < PHF_R(1.0)) split_keep(out->c, n, t1, 1);
+    if (t0 > PHF_R(0.0)) split_keep(out->c, n, t0 / t1 * (PHF_R(1.0) - PHF_R(2.0) * PHF_UNIT_ROUNDOFF), 0);
+}
+
 typedef struct piece {
     phf_real t0, t1, upper;
     int depth;
@@ -161,7 +195,7 @@ phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold, i
     while (top > 0) {
         piece pc = stack[--top];
         phf_real mid, prune_at;
-        phf_bpoly left, right;
+        phf_bpoly half;   /* one half at a time: a smaller frame */
         phf_real ul, ur;
         if (use_threshold && attained > threshold) { stack[top++] = pc; break; }  /* violation found */
         prune_at = attained + tol;
@@ -169,12 +203,12 @@ phf_status phf_bpoly_max(const phf_bpoly *p, phf_real tol, phf_real threshold, i
         if (pc.upper <= prune_at) { set_aside = phf_max(set_aside, pc.upper); continue; }
         if (pieces + 2 > max_pieces || pc.depth >= MAX_DEPTH) { set_aside = phf_max(set_aside, pc.upper); continue; }
         mid = PHF_R(0.5) * (pc.t0 + pc.t1);
-        phf_bpoly_restrict(p, pc.t0, mid, &left);
-        phf_bpoly_restrict(p, mid, pc.t1, &right);
+        restrict_upper(p, pc.t0, mid, &half);
+        if (half.c[half.degree] > attained) { attained = half.c[half.degree]; t_att = mid; }
+        ul = max_coeff(&half);
+        restrict_upper(p, mid, pc.t1, &half);
+        ur = max_coeff(&half);
         pieces += 2;
-        if (left.c[left.degree] > attained) { attained = left.c[left.degree]; t_att = mid; }
-        ul = max_coeff(&left);
-        ur = max_coeff(&right);
         /* Push the more promising half last, so it is examined first. */
         if (ul >= ur) {
             stack[top].t0 = mid; stack[top].t1 = pc.t1; stack[top].upper = ur; stack[top].depth = pc.depth + 1; ++top;

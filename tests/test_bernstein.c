@@ -190,6 +190,43 @@ START_TEST(work_limit_keeps_the_bound_certified)
 }
 END_TEST
 
+/* upper bounds the exact polynomial of the given coefficients, the
+ * subdivision's own rounding included: p(t) = delta - (a (1 - t) - b t)^n
+ * with a, b powers of two has the Bernstein coefficients
+ * delta - a^(n-i) (-b)^i, exact here (spans of at most 51 bits), and its
+ * maximum is delta, at the root t* = a / (a + b) = 1/3 or 2/3 of the
+ * power.  Around t* the restricted coefficients are sums of terms up to
+ * 1 that cancel to ~delta; without the bound on their rounding the upper
+ * bound came out below delta (by an ulp) on some of these, and a sign
+ * question (threshold 0) could have answered a wrong yes. */
+START_TEST(max_bounds_the_exact_polynomial)
+{
+    static const int degrees[] = { 16, 20, 24 };
+    static const double ab[][2] = { { 1.0, 0.5 }, { 0.5, 1.0 } };
+    static const double deltas[] = { 0x1p-30, 0x1p-34, 0x1p-42, 0x1p-46, 0x1p-50 };
+    int d, k, j, i;
+    for (d = 0; d < 3; ++d)
+        for (k = 0; k < 2; ++k)
+            for (j = 0; j < 5; ++j) {
+                phf_bpoly p;
+                phf_bpoly_max_result res;
+                int n = degrees[d];
+                p.degree = n;
+                for (i = 0; i <= n; ++i) {
+                    double term = pow(ab[k][0], n - i) * pow(-ab[k][1], i);
+                    p.c[i] = deltas[j] - term;
+                    ck_assert(p.c[i] - deltas[j] == -term);   /* exact */
+                }
+                ck_assert_ok(phf_bpoly_max(&p, 0.0, INFINITY, 4096, &res));
+                ck_assert_msg(res.upper >= deltas[j], "n %d, a %g, b %g: upper %a below the maximum %a", n,
+                              ab[k][0], ab[k][1], res.upper, deltas[j]);
+                ck_assert_ok(phf_bpoly_max(&p, 0.0, 0.0, 4096, &res));
+                ck_assert_msg(res.upper > 0.0, "n %d, a %g, b %g, delta %a: p <= 0 proven", n, ab[k][0],
+                              ab[k][1], deltas[j]);
+            }
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("bernstein");
@@ -202,6 +239,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, narrow_peak_between_samples_is_not_missed);
     tcase_add_test(tc, threshold_answers_early_and_stays_certified);
     tcase_add_test(tc, work_limit_keeps_the_bound_certified);
+    tcase_add_test(tc, max_bounds_the_exact_polynomial);
     suite_add_tcase(s, tc);
     return s;
 }

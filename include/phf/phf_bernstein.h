@@ -10,8 +10,12 @@
  * makes the bound converge to the true range; so the maximum below is an
  * upper bound that cannot miss a narrow peak, not a sample.
  *
- * Certified up to floating-point rounding of the coefficients themselves
- * (relative ~1e-15 of their magnitude); callers keep a margin of that order.
+ * phf_bpoly_max's upper bound is rigorous for the exact polynomial whose
+ * coefficients are the given doubles: its own subdivision rounding is
+ * included (see restrict_upper in phf_bernstein.c; IEEE round to nearest,
+ * no underflow).  How the coefficients themselves were rounded is the
+ * caller's to bound (phf_verify carries an a-priori bound with every
+ * polynomial it builds).
  */
 #ifndef PHF_BERNSTEIN_H
 #define PHF_BERNSTEIN_H
@@ -56,8 +60,9 @@ PHF_API void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, ph
 
 /* Result of phf_bpoly_max. */
 typedef struct phf_bpoly_max_result {
-    phf_real upper;       /* certified: p(t) <= upper for every t in [0, 1] */
-    phf_real attained;    /* p(t_attained) = attained, so max p >= attained */
+    phf_real upper;       /* certified: p(t) <= upper for every t in [0, 1], rounding included */
+    phf_real attained;    /* p(t_attained) as computed (from above, within the subdivision's
+                           * rounding bound): max p >= attained up to that rounding */
     phf_real t_attained;
     int pieces;           /* sub-intervals examined (work done) */
     int resolved;         /* 1: upper - attained <= tol; 0: work limit hit first */

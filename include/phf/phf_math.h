@@ -25,6 +25,16 @@ extern "C" {
 #define PHF_TWO_PI  PHF_R(6.28318530717958647692528676655900577)
 #define PHF_HALF_PI PHF_R(1.57079632679489661923132169163975144)
 
+/* Unit roundoff u of phf_real: a correctly rounded operation (round to
+ * nearest) returns (x op y)(1 + d) with |d| <= u, barring underflow and
+ * overflow.  The a-priori error bounds of the certified checks are in
+ * multiples of it (phf_bernstein.h, phf_verify.h). */
+#ifdef PHF_USE_FLOAT
+#define PHF_UNIT_ROUNDOFF PHF_R(5.9604644775390625e-8)       /* 2^-24 */
+#else
+#define PHF_UNIT_ROUNDOFF PHF_R(1.1102230246251565404236316680908203125e-16)   /* 2^-53 */
+#endif
+
 /* A point or vector of the plane; in the world frame x east, y north, km,
  * unless a declaration says otherwise. */
 typedef struct phf_vec2 {
