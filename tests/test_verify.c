@@ -371,6 +371,97 @@ START_TEST(zero_speed_min_is_never_broken)
 }
 END_TEST
 
+/* ---- Near-cusps: rounding far beyond any slack --------------------------- */
+
+/* Adversarial near-cusps: w passes within eps (1e-2 .. 1e-6) of 0 inside
+ * the segment, so sigma dips by 1e4..1e12 and the polynomials' rounding
+ * (~1e-16 of their largest coefficient) exceeds the quantities there.
+ * Each row: w, the slot (km), v_f (m/s), then the t of the largest exact
+ * speed (m/s), |turn rate| (rad/s) and |kappa| (1/km) over a grid refined
+ * around the slow point and those exact values (rational arithmetic over
+ * these doubles; the speed is the double nearest to its square root).
+ * tests/tools/near_cusp_truth.py prints this table. */
+static const struct {
+    double w[6], x, y, vf, t_speed, speed, t_turn, turn, t_kappa, kappa;
+} near_cusps[] = {
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.5e79e79e79e7ap+1, -0x1.b6db6db6db6dbp-4, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      0x1.eb851eb851eb8p-6, -0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.3645a1cac0831p-2, 1740136765.6829834, 0x1.3645a1cac0831p-2, 29843097.663579144, 0x1.3645a1cac0831p-2, 994769962.85776114 },
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.618550a6f5f47p+1, -0x1.b6db6db6db6dbp-4, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      0x0.0p+0, 0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.3333fc86cebbbp-2, 1.0677707170123878e+18, 0x1.3333fc86cebbbp-2, 21355414340247756, 0x1.3333fc86cebbbp-2, 7.1184714467492518e+17 },
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.020d0998481fap+1, -0x1.e77c9092293a0p-3, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      0x1.47ae147ae147bp-7, 0x1.47ae147ae147bp-7, 0x1.e000000000000p+4, 0x1.eb851eb851eb8p-2, 2190466.4667476895, 0x1.eb851eb851eb8p-2, 154887.86778995351, 0x1.eb851eb851eb8p-2, 5162928.9750879863 },
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.00008668db354p+1, -0x1.fff9b97d12fc3p-3, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      -0x1.999999999999ap-5, 0x1.eb851eb851eb8p-6, 0x1.e000000000000p+4, 0x1.fffcdab191ddep-2, 3403245782261232.5, 0x1.fffcdab191ddep-2, 58365183655000.938, 0x1.fffcdab191ddep-2, 1945506121833364.5 },
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.61c49985f0347p+1, -0x1.29efe5d3968f6p-1, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      0x1.999999999999ap-5, 0x0.0p+0, 0x1.e000000000000p+4, 0x1.667381d7dbf48p-1, 20404284076.017467, 0x1.667381d7dbf48p-1, 408085681.80706072, 0x1.667381d7dbf48p-1, 13602856050.67831 },
+    { { 0x1.0000000000000p+1, 0x0.0p+0, -0x1.61860d96ed7d9p+1, -0x1.2aaa6770b66afp-1, 0x1.0000000000000p+1, 0x1.0000000000000p-1 },
+      0x1.eb851eb851eb8p-6, -0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.66665fb069bfbp-1, 5.133430755204223e+19, 0x1.66665fb069bfbp-1, 8.8037611144456474e+17, 0x1.66665fb069bfbp-1, 2.9345870381485494e+19 },
+    { { 0x1.8000000000000p+0, 0x1.3333333333333p-2, -0x1.248e1200f5d4dp+1, -0x1.0e6c64c7cf2b3p-2, 0x1.4000000000000p+1, -0x1.999999999999ap-2 },
+      0x0.0p+0, 0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.333b107746887p-2, 34103002171224.199, 0x1.333b107746887p-2, 682060043425.08398, 0x1.333b107746887p-2, 22735334780836.133 },
+    { { 0x1.8000000000000p+0, 0x1.3333333333333p-2, -0x1.fae147ae147aep+0, 0x1.999999999999cp-5, 0x1.4000000000000p+1, -0x1.999999999999ap-2 },
+      0x1.47ae147ae147bp-7, 0x1.47ae147ae147bp-7, 0x1.e000000000000p+4, 0x1.f8d4fdf3b645ap-2, 4540953.9564082138, 0x1.f8d4fdf3b645ap-2, 321092.65790619404, 0x1.f8d4fdf3b645ap-2, 10703081.11865698 },
+    { { 0x1.8000000000000p+0, 0x1.3333333333333p-2, -0x1.fffeb074a771cp+0, 0x1.999999999999cp-5, 0x1.4000000000000p+1, -0x1.999999999999ap-2 },
+      -0x1.999999999999ap-5, 0x1.eb851eb851eb8p-6, 0x1.e000000000000p+4, 0x1.fffe2a3cea6c2p-2, 22470885348847536, 0x1.fffe2a3cea6c2p-2, 385372504422688, 0x1.fffe2a3cea6c2p-2, 12845750147422936 },
+    { { 0x1.8000000000000p+0, 0x1.3333333333333p-2, -0x1.9e2be2be2be2bp+1, 0x1.9c09c09c09c08p-2, 0x1.4000000000000p+1, -0x1.999999999999ap-2 },
+      0x1.999999999999ap-5, 0x0.0p+0, 0x1.e000000000000p+4, 0x1.664c2f837b4a2p-1, 1473662688715.6472, 0x1.664c2f837b4a2p-1, 29473253774.786499, 0x1.664c2f837b4a2p-1, 982441792477.09802 },
+    { { 0x1.8000000000000p+0, 0x1.3333333333333p-2, -0x1.9e7a87a1667c5p+1, 0x1.9c0d7cddc7981p-2, 0x1.4000000000000p+1, -0x1.999999999999ap-2 },
+      0x1.eb851eb851eb8p-6, -0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.6666a98244e93p-1, 1.8739001711167053e+17, 0x1.6666a98244e93p-1, 3213712280448202, 0x1.6666a98244e93p-1, 1.0712374268160674e+17 },
+    { { 0x1.8000000000000p+1, 0x1.0000000000000p+0, -0x1.dbac37ffd7d2fp+1, -0x1.792cd9a2d3833p-1, 0x1.0000000000000p+0, -0x1.0000000000000p+1 },
+      0x0.0p+0, 0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.3328b6d86ec18p-2, 29180226343.316448, 0x1.3328b6d86ec18p-2, 583604527.46632898, 0x1.3328b6d86ec18p-2, 19453484248.877632 },
+    { { 0x1.8000000000000p+1, 0x1.0000000000000p+0, -0x1.db6dac10d51c1p+1, -0x1.79e75b3ff35ecp-1, 0x1.0000000000000p+0, -0x1.0000000000000p+1 },
+      0x1.47ae147ae147bp-7, 0x1.47ae147ae147bp-7, 0x1.e000000000000p+4, 0x1.333339e92fd9ep-2, 3.9321622282430939e+19, 0x1.333339e92fd9ep-2, 2.7804585763162962e+18, 0x1.333339e92fd9ep-2, 9.2681952543876547e+19 },
+    { { 0x1.8000000000000p+1, 0x1.0000000000000p+0, -0x1.fff8eb0bda6fdp+0, 0x1.00160f0424e4ap-1, 0x1.0000000000000p+0, -0x1.0000000000000p+1 },
+      -0x1.999999999999ap-5, 0x1.eb851eb851eb8p-6, 0x1.e000000000000p+4, 0x1.0003eea209aaap-1, 4435336924995466, 0x1.0003eea209aaap-1, 76065400726709.297, 0x1.0003eea209aaap-1, 2535513357556836.5 },
+    { { 0x1.8000000000000p+1, 0x1.0000000000000p+0, -0x1.cbf1dffd02171p+0, 0x1.11cd75c47ac43p+1, 0x1.0000000000000p+0, -0x1.0000000000000p+1 },
+      0x1.999999999999ap-5, 0x0.0p+0, 0x1.e000000000000p+4, 0x1.66e978d4fdf3bp-1, 39794069.414345928, 0x1.66e978d4fdf3bp-1, 795881.72196782229, 0x1.66e978d4fdf3bp-1, 26529379.60955641 },
+    { { 0x1.8000000000000p+1, 0x1.0000000000000p+0, -0x1.cf3b645a1cabfp+0, 0x1.0f3cf3cf3cf3cp+1, 0x1.0000000000000p+0, -0x1.0000000000000p+1 },
+      0x1.eb851eb851eb8p-6, -0x1.999999999999ap-5, 0x1.e000000000000p+4, 0x1.6666595053549p-1, 19364912310609724, 0x1.6666595053549p-1, 332105506267832.31, 0x1.6666595053549p-1, 11070183542261078 }
+};
+
+/* A limit below a value the UAV attains must be refused, however far the
+ * rounding is from resolving it.  Before the rounding bound the verdicts
+ * passed such limits, even 1e-3 below. */
+START_TEST(near_cusp_limits_below_attained_values_are_refused)
+{
+    static const double rel[] = { 1e-9, 1e-6, 1e-3 };
+    int i, k;
+    for (i = 0; i < (int)(sizeof near_cusps / sizeof near_cusps[0]); ++i) {
+        const double *c = near_cusps[i].w;
+        const phf_vec2 w[3] = { { c[0], c[1] }, { c[2], c[3] }, { c[4], c[5] } };
+        phf_vec2 sl = phf_v2(near_cusps[i].x, near_cusps[i].y);
+        double vf = near_cusps[i].vf;
+        phf_check ck;
+        for (k = 0; k < 3; ++k) {
+            double f = 1.0 - rel[k];
+            ck_assert_ok(phf_verify_uav(w, sl, vf, 0.0, near_cusps[i].speed * f, 1e30, &ck));
+            ck_assert_msg(!ck.ok, "row %d: speed limit %g below %.17g passed", i, rel[k], near_cusps[i].speed);
+            ck_assert_ok(phf_verify_uav(w, sl, vf, 0.0, 1e30, near_cusps[i].turn * f, &ck));
+            ck_assert_msg(!ck.ok, "row %d: turn-rate limit %g below %.17g passed", i, rel[k], near_cusps[i].turn);
+            ck_assert_ok(phf_verify_curvature(w, near_cusps[i].kappa * f, &ck));
+            ck_assert_msg(!ck.ok, "row %d: kappa_max %g below %.17g passed", i, rel[k], near_cusps[i].kappa);
+        }
+    }
+}
+END_TEST
+
+/* The extrema's certified outer ends enclose the exact values (the
+ * speed's own rounding to a double allowed for). */
+START_TEST(near_cusp_extrema_enclose_exact_values)
+{
+    int i;
+    for (i = 0; i < (int)(sizeof near_cusps / sizeof near_cusps[0]); ++i) {
+        const double *c = near_cusps[i].w;
+        const phf_vec2 w[3] = { { c[0], c[1] }, { c[2], c[3] }, { c[4], c[5] } };
+        phf_uav_extrema e;
+        ck_assert_ok(phf_verify_uav_extrema(w, phf_v2(near_cusps[i].x, near_cusps[i].y), near_cusps[i].vf, 1e-6, &e));
+        ck_assert_msg(e.speed_hi_cert >= near_cusps[i].speed * (1.0 - 0x1p-51),
+                      "row %d: speed_hi_cert %.17g below the exact %.17g", i, e.speed_hi_cert, near_cusps[i].speed);
+        ck_assert_msg(e.turn_rate_cert >= near_cusps[i].turn,
+                      "row %d: turn_rate_cert %.17g below the exact %.17g", i, e.turn_rate_cert, near_cusps[i].turn);
+    }
+}
+END_TEST
+
 START_TEST(extrema_bad_inputs)
 {
     phf_vec2 w[3] = { { 1, 0 }, { 1, 0.1 }, { 1, 0 } }, slot = { 0, 0 };
@@ -384,6 +475,7 @@ START_TEST(extrema_bad_inputs)
     w[1].y = 0.0;
     ck_assert_status(phf_verify_uav_extrema(w, slot, 100.0, 1e-6, &e), PHF_E_DEGENERATE);
     ck_assert_int_eq((int)phf_sizeof_uav_extrema(), (int)sizeof(phf_uav_extrema));
+    ck_assert_int_eq((int)phf_sizeof_check(), (int)sizeof(phf_check));
 }
 END_TEST
 
@@ -402,6 +494,8 @@ static Suite *make_suite(void)
     tcase_add_loop_test(tc, verdicts_refuse_limits_below_attained_values, 0,
                         (int)(sizeof paper_cases / sizeof paper_cases[0]));
     tcase_add_test(tc, zero_speed_min_is_never_broken);
+    tcase_add_test(tc, near_cusp_limits_below_attained_values_are_refused);
+    tcase_add_test(tc, near_cusp_extrema_enclose_exact_values);
     tcase_add_test(tc, extrema_bad_inputs);
     suite_add_tcase(s, tc);
     return s;

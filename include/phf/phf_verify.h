@@ -17,23 +17,33 @@
  * Each limit therefore is "a polynomial of degree <= 24 is <= 0 on [0, 1]",
  * which phf_bpoly_max decides with certified bounds -- no sampling.
  *
- * Certified up to the rounding of the polynomial coefficients: a limit is
- * loosened by a relative 1e-12 of itself, pointwise (speed <= speed_max
- * (1 + ~1e-12), turn rate <= turn_rate_max (1 + 1e-12), ... at every t),
- * which holds the coefficients' rounding on segments whose parametric
- * speed sigma has no interior slow point.  Known limit: where sigma dips
- * inside the segment to under ~1/40 of its maximum (w passing near 0: a
- * near-cusp, with turning far beyond any planner's kappa bound), the
- * rounding, ~1e-16 of the largest coefficient, can exceed that slack
- * there, and a limit up to ~1e-6 below an attained value has been seen to
- * pass (a review's adversarial cases; a running error bound per
- * coefficient would close it).  A case the bounded search cannot decide is
- * reported as a violation (never the other way round).
- * (The slack was once relative to the polynomials' largest coefficient,
- * which on a segment with one slow end is far more than 1e-12 of the
- * quantity there: a turn-rate limit 0.3 % below the true maximum passed on
- * a piece of paper pose 4's G2 plan; tests/test_verify.c checks that
- * case.)  phf_verify_uav_extrema asks its questions with no slack.
+ * Rigorous: every "yes" (ok = 1, and every certified outer end of
+ * phf_verify_uav_extrema) holds for the exact polynomials of the given
+ * doubles w, slot, v_f and limits, every rounding included.  Each
+ * polynomial is built twice, from w and with the same operations on
+ * absolute values; gamma_m (m counted along the way) times the second
+ * bounds the first's rounding, coefficient by coefficient; the question
+ * is asked of the polynomial raised by that bound, and phf_bpoly_max's
+ * upper bound includes its own subdivision rounding (src/phf_verify.c,
+ * src/phf_bernstein.c).  On ordinary segments that bound is ~1e-14 of
+ * the quantity.  The verdicts loosen each limit by a relative 1e-12 of
+ * itself, pointwise, so that a UAV exactly at its limit passes: a yes
+ * means speed <= speed_max sqrt(1 + 1e-12), speed >= speed_min
+ * sqrt(1 - 1e-12), |turn rate| <= turn_rate_max (1 + 1e-12) and |kappa|
+ * <= kappa_max (1 + 1e-12) at every t, exactly.  Near an interior slow
+ * point of sigma (w passing near 0: a near-cusp, sigma dipping to a few
+ * hundredths of its maximum or less) the coefficients' rounding exceeds
+ * the quantities, and a limit cannot be proven there: the verdict
+ * refuses (decided 0 unless the evaluated value breaks the limit), the
+ * extrema stay unbounded, never a wrong yes.
+ * (With the slack as the only allowance, such near-cusps passed limits
+ * even 1e-3 below attained values; tests/test_verify.c checks them.)
+ * Assumed: IEEE-754 arithmetic rounding to nearest without extended
+ * precision (a fused multiply-add only removes roundings), and no
+ * intermediate result in the subnormal range, which inputs of the
+ * magnitudes of km-scale segments, slots and limits are hundreds of
+ * orders of magnitude away from.  A case the bounded search cannot
+ * decide is reported as a violation (never the other way round).
  */
 #ifndef PHF_VERIFY_H
 #define PHF_VERIFY_H
@@ -64,8 +74,13 @@ typedef struct phf_check {
     phf_real t;             /* curve parameter where it is broken (or worst found) */
     phf_real value;         /* the quantity there: 1/km, m/s or rad/s */
     phf_real limit;         /* the limit it breaks, same unit */
-    int decided;            /* 0: the bounded search could not decide (reported as broken) */
+    int decided;            /* 1: value is beyond the limit at t; 0: not seen broken, but the
+                             * bounded search or the rounding bound could not prove it met
+                             * (reported as broken) */
 } phf_check;
+
+/* sizeof(phf_check), for bindings that mirror it. */
+PHF_API size_t phf_sizeof_check(void);
 
 /* |kappa(t)| <= kappa_max (1/km) for every t in [0, 1]. */
 PHF_API phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max,
@@ -97,8 +112,7 @@ PHF_API phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real 
  * (|outer - inner| <= rel_tol |inner| + 1e-12, the absolute part in m/s or
  * rad/s, for quantities that are ~0): the true extreme is then known to
  * that tolerance.  The proofs are those of phf_verify_uav without its
- * slack (see above): certified up to the rounding of the polynomial
- * coefficients.  Units: m/s and rad/s. */
+ * slack, rigorous as above.  Units: m/s and rad/s. */
 typedef struct phf_uav_extrema {
     phf_real speed_lo_cert;   /* certified: speed >= this on the whole segment */
     phf_real speed_lo;        /* attained at t_speed_lo */
@@ -118,8 +132,8 @@ typedef struct phf_uav_extrema {
  * outer end is within rel_tol (> 0, e.g. 1e-6) of the inner one.  When the
  * bound on the questions is hit first, converged is 0 and the ends still
  * hold as stated (an upper end no proof reached is 1e300, speed_lo_cert
- * 0).  Certified as the verdicts are, with no slack: the same known limit
- * near an interior slow point of sigma applies. */
+ * 0: near an interior slow point of sigma, where the rounding bound
+ * exceeds the quantities, that is the honest answer). */
 PHF_API phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
                                           phf_real rel_tol, phf_uav_extrema *out) PHF_WARN_UNUSED;
 

@@ -153,5 +153,9 @@ def test_no_bounds_where_a_segment_cannot_be_bounded():
     assert e.converged == 0 and e.turn_rate_cert >= 1e300
     r = SimpleNamespace(n_segments=1, segment=[SimpleNamespace(w=w)])
     assert _plan._uav_bounds(r, f, 0) is None
-    f_ahead = SimpleNamespace(slot=[L.Vec2(0.5, 0.0)], speed=100.0)   # a bounded case, for contrast
-    assert _plan._uav_bounds(r, f_ahead, 0) is not None
+    # A bounded case, for contrast: the same slot on a gentle segment.  (Not
+    # the same segment with a UAV ahead: sigma dips to 1/50 of its maximum
+    # inside it, radius 75 m, and the certified turn-rate bound is only
+    # within ~2e-4 of the attained maximum there, beyond the tolerance.)
+    gentle = (L.Vec2 * 3)(L.Vec2(4.0, 0.0), L.Vec2(4.0, 0.3), L.Vec2(4.0, 0.0))
+    assert _plan._uav_bounds(SimpleNamespace(n_segments=1, segment=[SimpleNamespace(w=gentle)]), f, 0) is not None

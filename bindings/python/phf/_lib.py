@@ -369,6 +369,11 @@ class PlanResult(ctypes.Structure):
 
 
 # ---- phf_verify.h ------------------------------------------------------------------
+class Check(ctypes.Structure):
+    _fields_ = [("ok", c_int), ("which", c_int), ("t", real), ("value", real), ("limit", real),
+                ("decided", c_int)]
+
+
 class UavExtrema(ctypes.Structure):
     _fields_ = [("speed_lo_cert", real), ("speed_lo", real), ("speed_hi", real), ("speed_hi_cert", real),
                 ("turn_rate", real), ("turn_rate_cert", real), ("t_speed_lo", real), ("t_speed_hi", real),
@@ -395,7 +400,7 @@ LAYOUTS = {
     "opt_settings": OptSettings, "optimizer": Optimizer, "opt_registry": OptRegistry,
     "opt_result": OptResult,
     "scenario": Scenario, "plan_settings": PlanSettings, "plan_result": PlanResult,
-    "uav_extrema": UavExtrema,
+    "uav_extrema": UavExtrema, "check": Check,
 }
 #: Structs another layout query must exist for before the module is usable:
 #: the planner needs the PH segment and scenario layouts too.
@@ -407,7 +412,7 @@ MODULES = {
     "waypoint_graph": ("candidates", "graph", "graph_path", "threat_map", "delaunay"),
     "ph": ("ph5", "ph5_point", "ph5_kmax"),
     "optim": ("opt_settings", "optimizer", "opt_registry"),
-    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation", "uav_extrema"),
+    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation", "uav_extrema", "check"),
 }
 
 P = ctypes.POINTER
@@ -429,6 +434,9 @@ PROTOTYPES = {
     "phf_point_rect_distance": (c_int, [Vec2, P(Rect), P(real)]),
     "phf_point_area_slack": (c_int, [P(ThreatMap), Vec2, P(real)]),
     "phf_constraint_str": (ctypes.c_char_p, [c_int]),
+    "phf_verify_curvature": (c_int, [P(Vec2), real, P(Check)]),
+    "phf_verify_uav": (c_int, [P(Vec2), Vec2, real, real, real, real, P(Check)]),
+    "phf_verify_eval": (c_int, [P(Vec2), Vec2, real, real, P(real), P(real), P(real)]),
     "phf_verify_uav_extrema": (c_int, [P(Vec2), Vec2, real, real, P(UavExtrema)]),
     "phf_delaunay_build": (c_int, [P(Delaunay), P(Vec2), c_int]),
     "phf_delaunay_validate": (c_int, [P(Delaunay)]),
