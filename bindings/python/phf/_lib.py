@@ -440,7 +440,7 @@ LAYOUTS = {
     "opt_settings": OptSettings, "optimizer": Optimizer, "opt_registry": OptRegistry,
     "opt_result": OptResult,
     "scenario": Scenario, "plan_settings": PlanSettings, "plan_result": PlanResult,
-    "uav_extrema": UavExtrema,
+    "uav_extrema": UavExtrema, "check": Check,
 }
 #: mirror (a name in this module) -> the C struct it mirrors, for the field
 #: check against the headers (see check_fields).  phf_capacities is read by
@@ -470,7 +470,7 @@ MODULES = {
     "waypoint_graph": ("candidates", "graph", "graph_path", "threat_map", "delaunay"),
     "ph": ("ph5", "ph5_point", "ph5_kmax"),
     "optim": ("opt_settings", "optimizer", "opt_registry"),
-    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation", "uav_extrema"),
+    "plan": ("scenario", "plan_settings", "plan_result", "ph5", "threat_map", "formation", "uav_extrema", "check"),
 }
 
 P = ctypes.POINTER
@@ -492,6 +492,9 @@ PROTOTYPES = {
     "phf_point_rect_distance": (c_int, [Vec2, P(Rect), P(real)]),
     "phf_point_area_slack": (c_int, [P(ThreatMap), Vec2, P(real)]),
     "phf_constraint_str": (ctypes.c_char_p, [c_int]),
+    "phf_verify_curvature": (c_int, [P(Vec2), real, P(Check)]),
+    "phf_verify_uav": (c_int, [P(Vec2), Vec2, real, real, real, real, P(Check)]),
+    "phf_verify_eval": (c_int, [P(Vec2), Vec2, real, real, P(real), P(real), P(real)]),
     "phf_verify_uav_extrema": (c_int, [P(Vec2), Vec2, real, real, P(UavExtrema)]),
     "phf_verify_curvature": (c_int, [P(Vec2), real, P(Check)]),
     "phf_bezier_clearance": (c_int, [P(ThreatMap), P(Vec2), c_int, real, c_int, P(CurveCheck)]),
