@@ -142,17 +142,36 @@ static phf_real segment_threat_distance(const phf_threat_map *map, int k, phf_ve
     return d;
 }
 
-/* The outer candidate of threat i in the axis direction u, if any. */
+/* The outer candidate of threat i in the axis direction u, if any.  The
+ * span runs along the ray from the threat's centre, from safety_radius
+ * beyond the threat to the area boundary inset by safety_radius, clipped
+ * to the inset area: a threat may lie partly or wholly outside the area
+ * (phf_geom.h), and then its ray runs outside the inset area (no
+ * candidate: its cross coordinate is outside) or enters it from outside
+ * (the span starts where the ray enters the inset area). */
 static phf_status outer_candidate(const phf_threat_map *map, int i, phf_vec2 u, phf_real rs, phf_candidates *out)
 {
     phf_vec2 ci = threat_centre(map, i), a, b;
-    phf_real s0 = reach(map, i, u, rs), s1;
+    phf_real s0 = reach(map, i, u, rs), s1, s_in, cross_lo, cross_hi, cross;
     int k;
-    /* Distance to the inset boundary along the axis direction u. */
-    if (u.x > PHF_R(0.0)) s1 = map->area[2] - rs - ci.x;
-    else if (u.x < PHF_R(0.0)) s1 = ci.x - (map->area[0] + rs);
-    else if (u.y > PHF_R(0.0)) s1 = map->area[3] - rs - ci.y;
-    else s1 = ci.y - (map->area[1] + rs);
+    /* Distances along u to where the ray enters (s_in) and leaves (s1) the
+     * inset area, and the inset range of the cross coordinate. */
+    if (u.x > PHF_R(0.0)) {
+        s1 = map->area[2] - rs - ci.x;  s_in = map->area[0] + rs - ci.x;
+    } else if (u.x < PHF_R(0.0)) {
+        s1 = ci.x - (map->area[0] + rs);  s_in = ci.x - (map->area[2] - rs);
+    } else if (u.y > PHF_R(0.0)) {
+        s1 = map->area[3] - rs - ci.y;  s_in = map->area[1] + rs - ci.y;
+    } else {
+        s1 = ci.y - (map->area[1] + rs);  s_in = ci.y - (map->area[3] - rs);
+    }
+    if (u.x > PHF_R(0.0) || u.x < PHF_R(0.0)) {
+        cross = ci.y; cross_lo = map->area[1] + rs; cross_hi = map->area[3] - rs;
+    } else {
+        cross = ci.x; cross_lo = map->area[0] + rs; cross_hi = map->area[2] - rs;
+    }
+    if (!(cross >= cross_lo && cross <= cross_hi)) return PHF_OK;
+    s0 = phf_max(s0, s_in);
     if (!(s1 >= s0)) return PHF_OK;
     a = phf_v2_add(ci, phf_v2_scale(u, s0));
     b = phf_v2_add(ci, phf_v2_scale(u, s1));

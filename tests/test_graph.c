@@ -524,6 +524,102 @@ START_TEST(candidates_keep_the_safety_radius)
 }
 END_TEST
 
+/* Threats partly or wholly outside the area (allowed, phf_geom.h): every
+ * candidate and its whole sliding interval stay inside the area inset by
+ * the safety radius and keep it from every rectangle, by the public
+ * geometry; the outer spans also from every other threat's radar circle. */
+START_TEST(candidates_stay_inside_with_threats_outside)
+{
+    phf_rng r;
+    int trial, outer = 0, outer_from_outside = 0, entering = 0, n_cand = 0;
+    phf_rng_seed(&r, 23u, 7u);
+    for (trial = 0; trial < 300; ++trial) {
+        phf_threat_map m;
+        double rs = test_uniform(&r, 0.2, 1.5), tol = 1e-9;
+        int nr = 2 + (int)phf_rng_below(&r, 12u), nd = (int)phf_rng_below(&r, 4u), i, k;
+        empty_map(&m, 0.0, 0.0, 100.0, 80.0);
+        for (k = 0; k < nr; ++k) {
+            double w = test_uniform(&r, 0.5, 15.0), h = test_uniform(&r, 0.5, 15.0);
+            double x = test_uniform(&r, -30.0, 130.0), y = test_uniform(&r, -30.0, 110.0);
+            add_rect(&m, x - 0.5 * w, y - 0.5 * h, x + 0.5 * w, y + 0.5 * h);
+            m.rect[k].type = k % 2;
+        }
+        for (k = 0; k < nd; ++k)
+            add_radar(&m, test_uniform(&r, -30.0, 130.0), test_uniform(&r, -30.0, 110.0), test_uniform(&r, 1.0, 9.0));
+        ck_assert_ok(phf_candidates_build(&m, rs, &g_dt, &g_cand));
+        n_cand += g_cand.n;
+        for (i = 0; i < g_cand.n; ++i) {
+            const phf_candidate *c = &g_cand.c[i];
+            phf_curve_check chk;
+            phf_real slack;
+            ck_assert_ok(phf_point_area_slack(&m, c->p, &slack));
+            ck_assert_msg(slack >= rs - tol, "candidate %d (kind %d) at (%g, %g): area slack %g < %g",
+                          i, c->kind, c->p.x, c->p.y, slack, rs);
+            ck_assert_ok(phf_segment_in_area(&m, c->a, c->b, rs - tol, &chk));
+            ck_assert_msg(chk.verdict == PHF_VERDICT_CLEAR, "candidate %d (kind %d): interval (%g, %g)-(%g, %g) "
+                          "leaves the inset area (slack %g)", i, c->kind, c->a.x, c->a.y, c->b.x, c->b.y, chk.lower);
+            ck_assert_ok(phf_segment_clearance(&m, c->a, c->b, rs - tol, &chk));
+            ck_assert_int_eq(chk.verdict, PHF_VERDICT_CLEAR);
+            if (c->kind == PHF_VERTEX_OUTER) {
+                int ti = c->threat[0];
+                phf_vec2 ct = t_centre(&m, ti);
+                ++outer;
+                if (t_area_slack(&m, ct) < rs) ++outer_from_outside;
+                /* the interval starts at the inset boundary, not rs beyond its threat */
+                if (t_threat_dist(&m, ti, c->a) > rs + 1e-6) {
+                    ++entering;
+                    ck_assert_close(t_area_slack(&m, c->a), rs, 1e-9);
+                }
+                for (k = 0; k < m.n_radars; ++k)
+                    if (m.n_rects + k != ti)
+                        ck_assert(t_point_segment(m.radar[k].center, c->a, c->b) >= m.radar[k].radius + rs - tol);
+            }
+        }
+    }
+    ck_assert_int_gt(n_cand, 1000);
+    ck_assert_int_gt(outer, 300);
+    ck_assert_int_gt(outer_from_outside, 50);
+    ck_assert_int_gt(entering, 20);
+}
+END_TEST
+
+/* The reviewer's map: up to PHF_MAX_OBSTACLES small rectangles south of an
+ * empty area (a crop of a larger map).  Each adds one outer candidate, on
+ * its ray north into the area, and nothing outside it, so the candidates
+ * cannot run out (they did at 41 rectangles: 123 candidates, 79 of them
+ * outside the area) and the straight path is found. */
+START_TEST(threats_outside_the_area_do_not_fill_the_graph)
+{
+    phf_threat_map m;
+    phf_graph_params p = default_params(0.6);
+    phf_graph_path path;
+    int n = PHF_MAX_OBSTACLES < 64 ? PHF_MAX_OBSTACLES : 64, i, kinds[7] = { 0 };
+    empty_map(&m, 0.0, 0.0, 100.0, 100.0);
+    for (i = 0; i < n; ++i) {
+        double x = 1.0 + 1.5 * i, y = -3.0 - 2.0 * i;
+        add_rect(&m, x, y, x + 0.3, y + 0.3);
+    }
+    /* (not at y = 50, the outer candidates' own line, where every path
+     * along it would tie with the straight one) */
+    ck_assert_ok(phf_graph_build(&m, &p, phf_v2(10.0, 30.0), 0.0, phf_v2(90.0, 30.0), 0.0, &g_graph));
+    for (i = 0; i < g_graph.cand.n; ++i) {
+        const phf_candidate *c = &g_graph.cand.c[i];
+        kinds[c->kind]++;
+        ck_assert(t_area_slack(&m, c->a) >= 0.6 - 1e-9 && t_area_slack(&m, c->b) >= 0.6 - 1e-9);
+        if (c->kind == PHF_VERTEX_OUTER) {
+            ck_assert_close(c->a.x, t_centre(&m, c->threat[0]).x, 1e-12);
+            ck_assert_close(c->a.y, 0.6, 1e-12);
+            ck_assert_close(c->b.y, 100.0 - 0.6, 1e-12);
+        }
+    }
+    ck_assert_int_eq(kinds[PHF_VERTEX_OUTER], n);
+    ck_assert_int_eq(kinds[PHF_VERTEX_CORNER], 4);
+    ck_assert_int_eq(kinds[PHF_VERTEX_DELAUNAY], 0);
+    ck_assert_ok(phf_graph_search(&g_graph, &path));
+    ck_assert_int_eq(path.n, 4);    /* start, lead-out, lead-in, goal: straight east */
+}
+END_TEST
+
 /* ---- The graph ------------------------------------------------------------- */
 START_TEST(empty_map_path_by_hand)
 {
@@ -831,6 +927,8 @@ static Suite *make_suite(void)
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, candidates_between_two_threats_by_hand);
     tcase_add_test(tc, candidates_keep_the_safety_radius);
+    tcase_add_test(tc, candidates_stay_inside_with_threats_outside);
+    tcase_add_test(tc, threats_outside_the_area_do_not_fill_the_graph);
     tcase_add_test(tc, empty_map_path_by_hand);
     tcase_add_test(tc, random_maps_graph_edges_and_paths);
     tcase_add_test(tc, graph_edges_equal_the_public_geometry);

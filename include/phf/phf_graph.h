@@ -121,11 +121,17 @@ PHF_API size_t phf_sizeof_sssp(void);
  * Outer candidates (the paper is silent): paths round the outside of the
  * threat field need waypoints there.  For every threat and each of the
  * four axis directions, the ray from its centre is followed to the area
- * boundary; if the span from "safety_radius beyond the threat" to "the
- * boundary inset by safety_radius" is not empty and comes no closer than
+ * boundary; the span from "safety_radius beyond the threat" to "the
+ * boundary inset by safety_radius" is clipped to the inset area (a threat
+ * may lie partly or wholly outside the area: a ray that runs outside the
+ * inset area gives nothing, one that enters it from outside starts where
+ * it enters); if the span is not empty and comes no closer than
  * safety_radius to any other threat (rectangle, or radar circle), its
  * middle is a candidate and the span is its sliding interval (every point
- * of it keeps safety_radius from every rectangle and the boundary).  Finally the
+ * of it keeps safety_radius from every rectangle and the boundary).
+ * Threats outside the area thus add no candidates outside it, and every
+ * candidate (Delaunay, outer, corner) and its whole interval lie inside
+ * the area inset by safety_radius (to 1e-9 km).  Finally the
  * four corners of the area inset by safety_radius are candidates (interval
  * of zero length) when they keep safety_radius from every rectangle.
  */
