@@ -1240,7 +1240,31 @@ phf_status phf_radar_cost_segment(const phf_radar *radar, phf_vec2 a, phf_vec2 b
     return PHF_OK;
 }
 
-/* ---- Radar cost: curves ------------------------------------------------------------ */
+/* ---- Radar cost: curves ------------------------------------------------------------
+ * The integrand |r'(t)| / max(d(t), d_min)^4, d = |r(t) - c|, is analytic
+ * except where it jumps (the disc's edge), where it has a kink (the d_min
+ * circle), and near its complex singularities: the zeros of d^2, at about
+ * d / sqrt(|r'|^2 + d |r''|) from a real t (the peak at a closest
+ * approach), and those of |r'|^2, at about |r'| / sqrt(|r''|^2 + |r'| |r'''|)
+ * (a slow point, a near-cusp).  So: the crossings of both circles are found
+ * first, by subdivision of the curve (none is missed unless the curve meets
+ * a circle within 2^-RADAR_CROSS_DEPTH of the parameter range without
+ * crossing it, or the piece budget runs out), and split the parameter
+ * range into parts of one kind (outside the disc: nothing; inside the d_min
+ * circle: |r'| / d_min^4; between: |r'| / d^4).  Each part gets its share
+ * of the base panels, and every panel [a, b], w = b - a, is then halved
+ * until, with V, A, J the largest |r'|, |r''|, |r'''| and d_lo (at least
+ * d_min between the circles), s_lo the least d and |r'| that the hulls of
+ * the panel's own control points allow,
+ *   w sqrt(V^2 + d_lo A) <= grade d_lo   and   w sqrt(A^2 + s_lo J) <= grade s_lo:
+ * the singularities then lie at least 2 / grade half-widths from the panel,
+ * where 8-point Gauss-Legendre converges like (grade / 4)^16, and the
+ * panels grade geometrically towards a closest approach or a slow point
+ * wherever it is.  grade = 8 / n_panels.  The bounds come from the control
+ * points of r - c, r', r'' and r''' restricted to the panel (not from
+ * differences of the restricted points of r, which cancel on short
+ * panels). */
+
 /* 8-point Gauss-Legendre on [-1, 1] (Abramowitz & Stegun 25.4.30). */
 static const phf_real gl_x[PHF_RADAR_GL_NODES / 2] = {
     PHF_R(0.1834346424956498049394761), PHF_R(0.5255324099163289858177390),
@@ -1251,137 +1275,242 @@ static const phf_real gl_w[PHF_RADAR_GL_NODES / 2] = {
     PHF_R(0.2223810344533744705443560), PHF_R(0.1012285362903762591525314)
 };
 
-/* |r'(t)| / max(d, d_min)^4 at t. */
-static phf_real radar_integrand(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real t, phf_real dmin2)
+/* Deepest subdivision of the crossing search and of a base panel, the most
+ * pieces the crossing search examines per circle, the most panels one call
+ * integrates (then refinement stops: bounded work), bisection steps. */
+#define RADAR_CROSS_DEPTH 50
+#define RADAR_PANEL_DEPTH 50
+#define RADAR_CROSS_PIECES 4096
+#define RADAR_PANEL_BUDGET 8192
+#define RADAR_BISECTIONS 64
+/* A curve of degree <= 7 crosses a circle at most 14 times. */
+#define RADAR_MAX_CROSSINGS (2 * PHF_GEOM_MAX_BEZIER_POINTS)
+/* grade = RADAR_GRADE_PANELS / n_panels: 1/2 at the default 16 panels. */
+#define RADAR_GRADE_PANELS PHF_R(8.0)
+
+typedef struct radar_curve {
+    /* deriv[k]: the control points of the k-th derivative (n - k of them),
+     * deriv[0] those of r(t) - c, km */
+    phf_vec2 deriv[4][PHF_GEOM_MAX_BEZIER_POINTS];
+    int n;
+    phf_real d_min, dmin2, grade;
+} radar_curve;
+
+/* d(t). */
+static phf_real rc_dist(const radar_curve *rc, phf_real t)
 {
-    phf_vec2 dp, p = bez_eval_d(ctrl, n, t, &dp);
-    phf_real dx = p.x - rad->center.x, dy = p.y - rad->center.y;
-    phf_real d2 = phf_max(dx * dx + dy * dy, dmin2);
+    return phf_v2_norm(bez_eval_d(rc->deriv[0], rc->n, t, NULL));
+}
+
+static phf_real rc_integrand(const radar_curve *rc, phf_real t)
+{
+    phf_vec2 dp, p = bez_eval_d(rc->deriv[0], rc->n, t, &dp);
+    phf_real d2 = phf_max(p.x * p.x + p.y * p.y, rc->dmin2);
     return phf_v2_norm(dp) / (d2 * d2);
 }
 
-static phf_real radar_gl(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real t0, phf_real t1,
-                         int n_panels, phf_real d_min)
+static phf_real rc_gauss(const radar_curve *rc, phf_real a, phf_real b)
 {
-    phf_real sum = PHF_R(0.0), dmin2 = d_min * d_min, width = (t1 - t0) / (phf_real)n_panels;
-    int p, k;
-    for (p = 0; p < n_panels; ++p) {
-        phf_real a = t0 + width * (phf_real)p, b = p == n_panels - 1 ? t1 : a + width;
-        phf_real mid = PHF_R(0.5) * (a + b), half = PHF_R(0.5) * (b - a), s = PHF_R(0.0);
-        for (k = 0; k < PHF_RADAR_GL_NODES / 2; ++k)
-            s += gl_w[k] * (radar_integrand(rad, ctrl, n, mid - half * gl_x[k], dmin2) +
-                            radar_integrand(rad, ctrl, n, mid + half * gl_x[k], dmin2));
-        sum += half * s;
-    }
-    return sum;
+    phf_real mid = PHF_R(0.5) * (a + b), half = PHF_R(0.5) * (b - a), s = PHF_R(0.0);
+    int k;
+    for (k = 0; k < PHF_RADAR_GL_NODES / 2; ++k)
+        s += gl_w[k] * (rc_integrand(rc, mid - half * gl_x[k]) + rc_integrand(rc, mid + half * gl_x[k]));
+    return half * s;
 }
 
-/* Crossings of the circle |p - c| = rho by the curve, f(t) = |r(t) - c|^2 -
- * rho^2.  Root isolation: intervals with a sign change of f are split down
- * to 2^-CLIP_SPLIT_DEPTH and then bisected; intervals without one are split
- * until the Lipschitz bound K of f shows they hold no root
- * (|f(a)| + |f(b)| > K (b - a)), or down to 2^-CLIP_MAX_DEPTH (a graze
- * narrower than that is ignored). */
-#define CLIP_SPLIT_DEPTH 6
-#define CLIP_MAX_DEPTH 16
-#define CLIP_BISECTIONS 48
-/* A curve of degree <= 7 crosses a circle at most 14 times. */
-#define CLIP_MAX_CROSSINGS (2 * PHF_GEOM_MAX_BEZIER_POINTS)
-
-typedef struct circle { phf_vec2 c; phf_real rho; } circle;
-
-static phf_real circle_f(const circle *ci, const phf_vec2 *ctrl, int n, phf_real t)
+/* The t in (lo, hi) where d crosses rho, given (d(lo) <= rho) == in_lo != (d(hi) <= rho). */
+static phf_real rc_bisect(const radar_curve *rc, phf_real lo, phf_real hi, phf_real rho, int in_lo)
 {
-    phf_vec2 p = bez_eval_d(ctrl, n, t, NULL);
-    phf_real dx = p.x - ci->c.x, dy = p.y - ci->c.y;
-    return dx * dx + dy * dy - ci->rho * ci->rho;
+    int k;
+    for (k = 0; k < RADAR_BISECTIONS; ++k) {
+        phf_real mid = PHF_R(0.5) * (lo + hi);
+        if (!(mid > lo && mid < hi)) break;
+        if ((!(rc_dist(rc, mid) > rho)) == in_lo) lo = mid; else hi = mid;
+    }
+    return PHF_R(0.5) * (lo + hi);
 }
 
-typedef struct clip_iv { phf_real a, b, fa, fb; int depth; } clip_iv;
-
-/* Writes the crossings in increasing order to tc[] and returns their number;
- * *in0: whether r(0) is inside the closed disc. */
-static int circle_crossings(const circle *ci, const phf_vec2 *ctrl, int n, phf_real *tc, int *in0)
+/* Lower bound over the hull of p[0 .. n-1] of x.e, e the direction of
+ * p[0] + p[n-1] (a bound on |x| over the hull where it is > 0). */
+static phf_real hull_lower(const phf_vec2 *p, int n)
 {
-    clip_iv stack[CLIP_MAX_DEPTH + 2];
-    phf_real dmax = PHF_R(0.0), emax = PHF_R(0.0), K;
-    int i, top, nc = 0, cls;
-    for (i = 0; i < n; ++i) {
-        dmax = phf_max(dmax, phf_v2_norm(phf_v2_sub(ctrl[i], ci->c)));
-        if (i > 0) emax = phf_max(emax, phf_v2_norm(phf_v2_sub(ctrl[i], ctrl[i - 1])));
-    }
-    /* |f'(t)| = 2 |(r - c).r'| <= 2 dmax (n - 1) emax: the hull bounds both factors. */
-    K = PHF_R(2.0) * dmax * (phf_real)(n - 1) * emax;
-    stack[0].a = PHF_R(0.0); stack[0].b = PHF_R(1.0);
-    stack[0].fa = circle_f(ci, ctrl, n, PHF_R(0.0)); stack[0].fb = circle_f(ci, ctrl, n, PHF_R(1.0));
-    stack[0].depth = 0;
-    cls = *in0 = !(stack[0].fa > PHF_R(0.0));
-    if (dmax <= ci->rho) return 0;                  /* the hull is inside the disc */
-    top = 1;
+    phf_vec2 e = phf_v2_add(p[0], p[n - 1]);
+    phf_real len = phf_v2_norm(e), lo;
+    int i;
+    if (!(len > PHF_R(0.0))) return PHF_R(0.0);
+    lo = phf_v2_dot(p[0], e) / len;
+    for (i = 1; i < n; ++i) lo = phf_min(lo, phf_v2_dot(p[i], e) / len);
+    return lo;
+}
+
+/* The largest |p_i|: a bound on |x| over the hull. */
+static phf_real max_norm(const phf_vec2 *p, int n)
+{
+    phf_real big = PHF_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) big = phf_max(big, phf_v2_norm(p[i]));
+    return big;
+}
+
+/* The crossings of the circle d = rho, in increasing order, into tc[]; the
+ * number is returned.  A piece is dismissed when the hull of its control
+ * points lies outside the circle (hull_lower) or inside it (max_norm); a piece on
+ * which d is monotone (every P_i.(P_j+1 - P_j) of one sign: the bilinear
+ * form's extremes over the two hulls are at their vertices) crosses at most
+ * once, where its ends' sides differ; any other piece is halved. */
+static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
+{
+    struct { phf_real a, b; int depth; } stack[RADAR_CROSS_DEPTH + 2];
+    int top = 1, nc = 0, pieces = 0, cls = !(rc_dist(rc, PHF_R(0.0)) > rho), n = rc->n;
+    stack[0].a = PHF_R(0.0); stack[0].b = PHF_R(1.0); stack[0].depth = 0;
     while (top > 0) {
-        clip_iv iv = stack[--top];
-        int sa = !(iv.fa > PHF_R(0.0)), sb = !(iv.fb > PHF_R(0.0));
-        phf_real m, fm;
-        if (sa == sb && (phf_fabs(iv.fa) + phf_fabs(iv.fb) > K * (iv.b - iv.a) || iv.depth >= CLIP_MAX_DEPTH))
-            continue;                               /* no crossing here (or a graze) */
-        if (sa != sb && iv.depth >= CLIP_SPLIT_DEPTH) {
-            phf_real lo = iv.a, hi = iv.b;
-            int k;
-            for (k = 0; k < CLIP_BISECTIONS; ++k) {
-                phf_real mid = PHF_R(0.5) * (lo + hi);
-                if (!(mid > lo && mid < hi)) break;
-                int in_mid = !(circle_f(ci, ctrl, n, mid) > PHF_R(0.0));
-                if (in_mid == sa) lo = mid; else hi = mid;
+        phf_real a = stack[top - 1].a, b = stack[top - 1].b, m = PHF_R(0.5) * (a + b), mn, mx;
+        phf_vec2 P[PHF_GEOM_MAX_BEZIER_POINTS];
+        int depth = stack[top - 1].depth, i, j, in_a, in_b;
+        --top;
+        ++pieces;
+        bez_restrict(rc->deriv[0], n, a, b, P);
+        if (hull_lower(P, n) > rho || max_norm(P, n) < rho) continue;   /* wholly outside or inside */
+        mn = mx = phf_v2_dot(P[0], phf_v2_sub(P[1], P[0]));
+        for (i = 0; i < n; ++i)
+            for (j = 0; j + 1 < n; ++j) {
+                phf_real v = phf_v2_dot(P[i], phf_v2_sub(P[j + 1], P[j]));
+                mn = phf_min(mn, v);
+                mx = phf_max(mx, v);
             }
-            /* Intervals come in increasing order; keep the classes alternating. */
-            if (sb != cls && nc < CLIP_MAX_CROSSINGS) { tc[nc++] = PHF_R(0.5) * (lo + hi); cls = sb; }
+        if (!(mn > PHF_R(0.0) || mx < PHF_R(0.0)) && depth < RADAR_CROSS_DEPTH &&
+            pieces + top < RADAR_CROSS_PIECES && m > a && m < b) {
+            stack[top].a = m; stack[top].b = b; stack[top].depth = depth + 1;
+            stack[top + 1].a = a; stack[top + 1].b = m; stack[top + 1].depth = depth + 1;
+            top += 2;
             continue;
         }
-        m = PHF_R(0.5) * (iv.a + iv.b);
-        fm = circle_f(ci, ctrl, n, m);
-        stack[top].a = m; stack[top].b = iv.b; stack[top].fa = fm; stack[top].fb = iv.fb;
-        stack[top + 1].a = iv.a; stack[top + 1].b = m; stack[top + 1].fa = iv.fa; stack[top + 1].fb = fm;
-        stack[top].depth = stack[top + 1].depth = iv.depth + 1;
-        top += 2;
+        /* Monotone (or the limits reached: an odd number of crossings
+         * where the sides differ, counted as one; a graze otherwise). */
+        in_a = !(rc_dist(rc, a) > rho);
+        in_b = !(rc_dist(rc, b) > rho);
+        if (in_a != in_b && in_b != cls && nc < RADAR_MAX_CROSSINGS) {
+            tc[nc++] = rc_bisect(rc, a, b, rho, in_a);
+            cls = in_b;
+        }
     }
     return nc;
 }
 
-/* The cost over the parts of [0, 1] inside the radar disc, split where the
- * curve crosses the d_min circle (the integrand's kink), n_panels shared
- * among the parts by their length (at least one each). */
+/* The control points of derivative k (k = 0 .. 3, n - k >= 1 of them) over
+ * [a, b], in units of the curve parameter t: restricted from the whole
+ * curve's (so no differences of nearby points are taken). */
+static int rc_restrict(const radar_curve *rc, int k, phf_real a, phf_real b, phf_vec2 *out)
+{
+    int m = rc->n - k;
+    if (m <= 0) return 0;
+    if (m == 1) out[0] = rc->deriv[k][0];
+    else bez_restrict(rc->deriv[k], m, a, b, out);
+    return m;
+}
+
+/* A panel [a, b] short against the local scales (see above): the hulls of
+ * its own control points of r, r', r'', r''' give d_lo, s_lo and the
+ * bounds of |r'|, |r''|, |r'''| on it; clamp: inside the d_min circle,
+ * where only |r'| matters. */
+static int rc_fine(const radar_curve *rc, phf_real a, phf_real b, int clamp)
+{
+    phf_vec2 P[PHF_GEOM_MAX_BEZIER_POINTS];
+    phf_real w = b - a, v, acc, jerk;
+    int m;
+    m = rc_restrict(rc, 2, a, b, P);
+    acc = max_norm(P, m);
+    m = rc_restrict(rc, 3, a, b, P);
+    jerk = max_norm(P, m);
+    m = rc_restrict(rc, 1, a, b, P);
+    v = max_norm(P, m);
+    if (acc > PHF_R(0.0)) {
+        phf_real sl = hull_lower(P, m);
+        if (!(sl > PHF_R(0.0)) || w * phf_sqrt(acc * acc + sl * jerk) > rc->grade * sl) return 0;
+    }
+    if (!clamp) {
+        phf_real dl;
+        m = rc_restrict(rc, 0, a, b, P);
+        dl = phf_max(hull_lower(P, m), rc->d_min);
+        if (w * phf_sqrt(v * v + dl * acc) > rc->grade * dl) return 0;
+    }
+    return 1;
+}
+
+/* The integral over the part [t0, t1] in `panels` base panels, each halved
+ * (left to right: the stack holds the right ends still to reach) until it
+ * is fine, to RADAR_PANEL_DEPTH halvings and while *budget lasts. */
+static phf_real rc_part(const radar_curve *rc, phf_real t0, phf_real t1, int panels, int clamp, int *budget)
+{
+    phf_real ends[RADAR_PANEL_DEPTH + 1], sum = PHF_R(0.0), width = (t1 - t0) / (phf_real)panels;
+    int p;
+    for (p = 0; p < panels; ++p) {
+        phf_real cur = t0 + width * (phf_real)p;
+        int top = 1;
+        ends[0] = p == panels - 1 ? t1 : cur + width;
+        while (top > 0) {
+            phf_real e = ends[top - 1], m = PHF_R(0.5) * (cur + e);
+            if (top <= RADAR_PANEL_DEPTH && *budget > 0 && m > cur && m < e && !rc_fine(rc, cur, e, clamp)) {
+                ends[top++] = m;
+                continue;
+            }
+            sum += rc_gauss(rc, cur, e);
+            if (*budget > 0) --*budget;
+            cur = e;
+            --top;
+        }
+    }
+    return sum;
+}
+
+static void rc_init(radar_curve *rc, const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min,
+                    int n_panels)
+{
+    int j, k;
+    rc->n = n;
+    for (k = 0; k < n; ++k) rc->deriv[0][k] = phf_v2_sub(ctrl[k], rad->center);
+    for (j = 1; j < 4; ++j)
+        for (k = 0; k + j < n; ++k)
+            rc->deriv[j][k] = phf_v2_scale(phf_v2_sub(rc->deriv[j - 1][k + 1], rc->deriv[j - 1][k]),
+                                           (phf_real)(n - j));
+    rc->d_min = d_min;
+    rc->dmin2 = d_min * d_min;
+    rc->grade = RADAR_GRADE_PANELS / (phf_real)n_panels;
+}
+
+/* The cost of the curve for one radar (see above): n_panels base panels
+ * shared among the parts inside the disc by their parameter length (at
+ * least one each). */
 static phf_real radar_bezier(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min, int n_panels)
 {
-    phf_real tr[CLIP_MAX_CROSSINGS], td[CLIP_MAX_CROSSINGS], brk[2 * CLIP_MAX_CROSSINGS + 2];
-    int inr[2 * CLIP_MAX_CROSSINGS + 2];
-    circle outer, inner;
-    phf_real sum = PHF_R(0.0), inside_len = PHF_R(0.0);
-    int nr, nd, in_r, in_d, i = 0, j = 0, nb = 0, k;
+    phf_real tr[RADAR_MAX_CROSSINGS], td[RADAR_MAX_CROSSINGS], brk[2 * RADAR_MAX_CROSSINGS + 2];
+    int kind[2 * RADAR_MAX_CROSSINGS + 1];
+    radar_curve rc;
+    phf_real sum = PHF_R(0.0), inside_len = PHF_R(0.0), R = rad->radius, rho_in = phf_min(d_min, rad->radius);
+    int nr, nd, i = 0, j = 0, nb = 0, k, budget = RADAR_PANEL_BUDGET;
     aabb box = points_box(ctrl, n);
     phf_real gx = outside_gap(rad->center.x, box.x0, box.x1), gy = outside_gap(rad->center.y, box.y0, box.y1);
-    if (gx * gx + gy * gy > rad->radius * rad->radius) return PHF_R(0.0);     /* the hull misses the disc */
-    outer.c = inner.c = rad->center;
-    outer.rho = rad->radius;
-    inner.rho = phf_min(d_min, rad->radius);
-    nr = circle_crossings(&outer, ctrl, n, tr, &in_r);
-    nd = circle_crossings(&inner, ctrl, n, td, &in_d);
-    /* Merge the two sorted lists: brk[k] starts a part whose class is inr[k]. */
-    brk[nb] = PHF_R(0.0); inr[nb++] = in_r;
-    while (i < nr || j < nd) {
-        if (j >= nd || (i < nr && tr[i] < td[j])) { in_r = !in_r; brk[nb] = tr[i++]; }
-        else { brk[nb] = td[j++]; }
-        inr[nb++] = in_r;
-    }
+    if (gx * gx + gy * gy > R * R) return PHF_R(0.0);     /* the hull misses the disc */
+    rc_init(&rc, rad, ctrl, n, d_min, n_panels);
+    if (!(max_norm(rc.deriv[1], n - 1) > PHF_R(0.0))) return PHF_R(0.0);   /* a point: no length */
+    nr = rc_crossings(&rc, R, tr);
+    nd = rho_in < R ? rc_crossings(&rc, rho_in, td) : 0;
+    /* Merge the two sorted lists into the parts [brk[k], brk[k + 1]]. */
+    brk[nb++] = PHF_R(0.0);
+    while (i < nr || j < nd) brk[nb++] = (j >= nd || (i < nr && tr[i] < td[j])) ? tr[i++] : td[j++];
     brk[nb] = PHF_R(1.0);
-    for (k = 0; k < nb; ++k)
-        if (inr[k]) inside_len += brk[k + 1] - brk[k];
+    for (k = 0; k < nb; ++k) {
+        phf_real d = rc_dist(&rc, PHF_R(0.5) * (brk[k] + brk[k + 1]));
+        kind[k] = d > R ? 0 : (d > rho_in ? 1 : 2);         /* outside, between, inside d_min */
+        if (kind[k] && brk[k + 1] > brk[k]) inside_len += brk[k + 1] - brk[k];
+    }
     for (k = 0; k < nb; ++k) {
         phf_real len = brk[k + 1] - brk[k];
         int panels;
-        if (!inr[k] || !(len > PHF_R(0.0))) continue;
+        if (!kind[k] || !(len > PHF_R(0.0))) continue;
         panels = (int)phf_floor((phf_real)n_panels * len / inside_len + PHF_R(0.5));
         panels = panels < 1 ? 1 : panels;
-        sum += radar_gl(rad, ctrl, n, brk[k], brk[k + 1], panels, d_min);
+        sum += rc_part(&rc, brk[k], brk[k + 1], panels, kind[k] == 2, &budget);
     }
     return sum;
 }

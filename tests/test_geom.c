@@ -1146,6 +1146,108 @@ START_TEST(radar_bezier_quadrature_matches_closed_form_on_straight_curves)
 }
 END_TEST
 
+/* What double rounding of the curve's points makes of a straight curve's
+ * cost, relative: the integrand ~1/d^4 of a d rounded by ~1e-16 |p - c|
+ * near the closest approach h (at least d_min), and 4 times the change of
+ * the closed form when the line is moved across by 1e-15 |p - c| (large
+ * where the line grazes a circle's edge: the length inside is then
+ * ill-conditioned). */
+static double line_rounding(const phf_radar *rad, phf_vec2 a, phf_vec2 b, double h, double dmin, double exact)
+{
+    double len = hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len, worst = 0.0;
+    double q = fmax(hypot(a.x - rad->center.x, a.y - rad->center.y), hypot(b.x - rad->center.x, b.y - rad->center.y));
+    int s;
+    for (s = -1; s <= 1; s += 2) {
+        phf_real moved;
+        double dx = s * 1e-15 * q * nx, dy = s * 1e-15 * q * ny;
+        ck_assert_ok(phf_radar_cost_segment(rad, phf_v2(a.x + dx, a.y + dy), phf_v2(b.x + dx, b.y + dy), dmin, &moved));
+        worst = fmax(worst, fabs(moved - exact) / exact);
+    }
+    return 2.2e-16 * q / fmax(h, dmin) + 4.0 * worst;
+}
+
+/* Straight curves of degree 1 .. 5 (collinear, evenly spaced control
+ * points: the segment at constant speed) through the centre, grazing the
+ * d_min circle (h = d_min (1 +- 1e-6)), near it (0.1 .. 10 d_min),
+ * starting at their closest approach, grazing the disc's edge and
+ * anywhere, for d_min from 1e-6 to 1 km: the quadrature against the closed
+ * form, to 1e-11 at the default 16 panels and beyond (1e-8 at 8) plus the
+ * rounding above.  (Before the panels were graded towards the closest
+ * approach the error at 16 panels reached 25 %.) */
+START_TEST(radar_bezier_quadrature_on_lines_through_near_and_grazing_the_circles)
+{
+    static const int panels[4] = { 8, 16, 64, PHF_RADAR_MAX_PANELS };
+    phf_rng g;
+    int i, k, seen[6] = { 0 };
+    phf_rng_seed(&g, 24u, 1u);
+    for (i = 0; i < 3000; ++i) {
+        phf_radar rad;
+        phf_vec2 a, b, foot, p[6];
+        phf_real exact;
+        double dmin = pow(10.0, test_uniform(&g, -6.0, 0.0)), h, ang, ux, uy, s0, s1, floor;
+        int mode = i % 6, n = 2 + (int)phf_rng_below(&g, 5u);
+        rad.center = rpt(&g, -3, 3);
+        rad.radius = test_uniform(&g, 0.5, 10.0);
+        if (mode == 0) h = 0.0;
+        else if (mode == 1) h = dmin * (1.0 + test_uniform(&g, -1e-6, 1e-6));
+        else if (mode == 2 || mode == 3) h = dmin * pow(10.0, test_uniform(&g, -1.0, 1.0));
+        else if (mode == 4) h = rad.radius * (1.0 - 1e-6 * test_uniform(&g, 0.5, 1.5));
+        else h = test_uniform(&g, 0.0, rad.radius);
+        ang = test_uniform(&g, 0.0, 2.0 * PHF_PI);
+        ux = cos(ang); uy = sin(ang);
+        foot = phf_v2(rad.center.x - uy * h, rad.center.y + ux * h);
+        s0 = mode == 3 ? 0.0 : test_uniform(&g, -15.0, 0.0);
+        s1 = test_uniform(&g, 0.0, 15.0);
+        a = phf_v2(foot.x + s0 * ux, foot.y + s0 * uy);
+        b = phf_v2(foot.x + s1 * ux, foot.y + s1 * uy);
+        for (k = 0; k < n; ++k) {
+            double t = (double)k / (n - 1);
+            p[k] = phf_v2(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+        }
+        ck_assert_ok(phf_radar_cost_segment(&rad, a, b, dmin, &exact));
+        if (!(exact > 0.0)) continue;
+        seen[mode]++;
+        floor = line_rounding(&rad, a, b, h, dmin, exact);
+        for (k = 0; k < 4; ++k) {
+            phf_real c;
+            double tol = (panels[k] < PHF_RADAR_DEFAULT_PANELS ? 1e-8 : 1e-11) + floor;
+            ck_assert_ok(phf_radar_cost_bezier(&rad, p, n, dmin, panels[k], &c));
+            ck_assert_msg(fabs(c - exact) <= tol * exact,
+                          "case %d (mode %d, degree %d, d_min %g, h %g), %d panels: %.17g, closed form %.17g, "
+                          "rel. error %.3g > %.3g", i, mode, n - 1, dmin, h, panels[k], c, exact,
+                          fabs(c - exact) / exact, tol);
+        }
+    }
+    for (k = 0; k < 6; ++k) ck_assert_int_gt(seen[k], 300);
+}
+END_TEST
+
+/* The reviewer's case: the straight 2-point curve (-5, 0)-(5, 0) through
+ * the centre of a radar of radius 10; the error was -0.73 % at d_min =
+ * 0.05 km and 16 panels, -25 % at d_min = 1e-4 at 16 and at 256 panels. */
+START_TEST(radar_bezier_through_the_centre_review_case)
+{
+    static const double dmins[5] = { 0.5, 0.05, 0.005, 1e-4, 1e-6 };
+    static const int panels[3] = { 16, 64, 256 };
+    phf_radar rad;
+    phf_vec2 p[2] = { { -5.0, 0.0 }, { 5.0, 0.0 } };
+    int i, k;
+    rad.center = phf_v2(0.0, 0.0);
+    rad.radius = 10.0;
+    for (i = 0; i < 5; ++i) {
+        double dm = dmins[i];
+        /* 2 d_min / d_min^4 inside the d_min circle, 2 int_dmin^5 u^-4 du outside */
+        double exact = 2.0 / (dm * dm * dm) + 2.0 / 3.0 * (1.0 / (dm * dm * dm) - 1.0 / 125.0);
+        for (k = 0; k < 3; ++k) {
+            phf_real c;
+            ck_assert_ok(phf_radar_cost_bezier(&rad, p, 2, dm, panels[k], &c));
+            ck_assert_msg(fabs(c - exact) <= (1e-11 + 2.2e-16 * 5.0 / dm) * exact,
+                          "d_min %g, %d panels: %.17g, exact %.17g", dm, panels[k], c, exact);
+        }
+    }
+}
+END_TEST
+
 /* Truth for a curve: the disc crossings from 20000 samples refined by
  * bisection, then adaptive Simpson on each inside range. */
 static double bez_truth(const phf_vec2 *p, int n, const phf_radar *rad, double dmin)
@@ -1205,6 +1307,87 @@ START_TEST(radar_bezier_quadrature_matches_adaptive_quadrature_on_curves)
         if (truth > 0.0) ++n_in;
     }
     ck_assert_int_gt(n_in, 20);
+}
+END_TEST
+
+/* Curves of degree 2 .. 7 and their cost by tests/tools/radar_truth.py
+ * (seed 1: python3 tests/tools/radar_truth.py 1 28), another method at
+ * higher precision: split at the critical points of d^2 and |r'|^2 and at
+ * the circles' crossings, graded towards the complex zeros of d^2 and
+ * |r'|^2, fixed 30- and 40-point Gauss-Legendre in long double.  First four
+ * chosen by hand: a cusp 0.01 km from the centre, a 3 m loop round the
+ * centre with d_min 0.5 m, a curve inside the d_min circle, a degree-7
+ * curve through the centre with d_min 1e-6 km; then random ones: the
+ * centre on the curve, within d_min (1 +- 1e-3) of it, 0.1 .. 10 d_min from
+ * it, 1e-3 .. 3 km from it, anywhere near, near a near-cusp, on the curve
+ * near an end; d_min from 1e-6 to 1 km.  Row: n, 8 control points (x, y),
+ * centre, radius, d_min, cost. */
+static const double radar_curve_truth[][22] = {
+    { 4, -0x1.4f67c0412d6dbp+2, 0x1.c4e842a6f0f00p-1, -0x1.02f852db882dfp+2, 0x1.1634d07171962p+2, -0x1.81a6f9f3adb28p-2, -0x1.09bee953e9ef7p+2, -0x1.c25767bc6b514p+3, 0x1.b1c360ddee68ep+3, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.f0893b2026ea3p+1, 0x1.bd9a2599324b8p+0, 0x1.4000000000000p+2, 0x1.a36e2eb1c432dp-14, 7.2954525429577176e+5 },
+    { 4, 0x1.0000000000000p+0, 0x1.7fdf3b645a1cbp+1, 0x1.00c49ba5e353fp+0, 0x1.804189374bc6ap+1, 0x1.fe76c8b439581p-1, 0x1.804189374bc6ap+1, 0x1.0000000000000p+0, 0x1.7fdf3b645a1cbp+1, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.0000000000000p+0, 0x1.8016f0068db8cp+1, 0x1.8000000000000p+1, 0x1.0624dd2f1a9fcp-11, 1.5675424549023186e+10 },
+    { 3, 0x1.999999999999ap-4, 0x1.999999999999ap-3, 0x1.3333333333333p-2, -0x1.999999999999ap-4, -0x1.999999999999ap-3, 0x1.999999999999ap-4, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.0000000000000p+1, 0x1.0000000000000p+0, 5.4125728960650344e-1 },
+    { 8, -0x1.2000000000000p+3, 0x0.0p+0, -0x1.a000000000000p+2, 0x1.431ff6b46c9b2p+1, -0x1.0000000000000p+2, 0x1.5d2b9301d4734p+1, -0x1.8000000000000p+0, 0x1.b1854a4924008p-2, 0x1.0000000000000p+0, -0x1.229cb66651702p+1, 0x1.c000000000000p+1, -0x1.703a1786872e6p+1, 0x1.8000000000000p+2, -0x1.ad2ea5008f420p-1, 0x1.1000000000000p+3, 0x1.f890d23a38f0cp+0, -0x1.e000000000000p+1, 0x1.4a7ebe520b148p+0, 0x1.8000000000000p+2, 0x1.0c6f7a0b5ed8dp-20, 2.6666666666665905e+18 },
+    { 4, 0x1.6252e71e5b8b0p+0, 0x1.82e6371a34354p+2, -0x1.179c940b982fcp+3, -0x1.e9106630bafacp+2, 0x1.4e082c87eb274p+2, -0x1.1c356dbdf6040p-1, -0x1.342f5e039bc88p+1, -0x1.73420250fb82fp+2, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.3876b13ebad40p-2, -0x1.0c143bd46a608p+2, 0x1.085c7aae2db63p+2, 0x1.bb4ff7f187a12p-11, 4.411120476277754e+9 },
+    { 4, 0x1.d2b4a15cf9260p+0, -0x1.fd26346fc5882p+2, -0x1.d36150f636118p+1, -0x1.31b6becdf6de8p+3, 0x1.7ed68e2d40828p+1, -0x1.3a1bdce4de39bp+3, 0x1.e7fab5fcfe200p+2, 0x1.dd660f054fd28p+1, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.6741282d4ba76p+1, -0x1.2848601f1f80cp+2, 0x1.30ffa50ec6847p+2, 0x1.4dd23794fd945p-1, 5.750124097929379 },
+    { 8, -0x1.67f5d4663f94bp+2, -0x1.9da9173d208a0p-1, -0x1.0d145c4bc249ep+2, -0x1.323f206eb4a2ap+3, 0x1.b0198d129a698p+2, 0x1.210bcf4e335f0p+0, 0x1.6c4608a000058p+1, -0x1.920a3c1b4db49p+2, 0x1.3b3a5009e4206p+3, 0x1.ccbb474f6c268p+2, -0x1.e542c72918b68p+2, -0x1.ac4ce2216a76cp+1, 0x1.1b8002bbb8698p+2, 0x1.0e5351b020c14p+2, 0x1.17526cfd60776p+3, -0x1.8ecfe9bb0f9b8p+0, 0x1.1abf3f07ea098p+1, 0x1.2fefa1f368065p-1, 0x1.82b48f992cb4ap+2, 0x1.875b9f7d9c7ffp-4, 5.5431966709138861e+2 },
+    { 7, 0x1.c4356545862d8p+2, -0x1.94f39b9295f00p-2, 0x1.37f9a93f95ad8p+2, -0x1.ea0b8276d6cc0p+0, 0x1.a5be50775cc40p+1, -0x1.5429b9d062680p+1, 0x1.e9e5a1307c8c8p+2, 0x1.61127b2beaf06p+2, 0x1.30ea717bf3d60p+2, -0x1.08a9266ce210ep+3, 0x1.a33850a2b24c4p+1, -0x1.f5d9158372fdap+2, -0x1.ae77578ca65cep+2, 0x1.b323521eebba8p+2, 0x0.0p+0, 0x0.0p+0, 0x1.b1e780c446bdbp+1, -0x1.16fd4833e7533p+2, 0x1.a806ac1930bcbp+2, 0x1.5e9017e1fdf4fp-13, 1.620616816281532 },
+    { 8, -0x1.a5f3f9a50660cp+2, 0x1.6ec3f227ad400p-5, 0x1.34876fb0fbefcp+3, 0x1.5a4505bfec30ap+2, 0x1.95aec399b5ec0p-1, 0x1.cd2bc137bbf18p+2, -0x1.56d086bf49877p+2, 0x1.1a0b2d7031ba0p-2, 0x1.219441c3cc004p+3, 0x1.8e4f35e218700p+0, -0x1.a27db673837b0p-1, -0x1.27528036868fcp+2, 0x1.eb7b720b730a0p-1, 0x1.248dee7a5a1dap+3, -0x1.3c589dc14e095p+3, 0x1.6b1425891ca2cp+2, -0x1.2ebb8a19be658p-1, -0x1.c6879d426b418p+1, 0x1.1eb8fc4babeaep+3, 0x1.56fc3817873c8p-4, 1.2414267127047457e-2 },
+    { 7, 0x1.1688ba7fe5b08p+0, 0x1.1a3fa75860acep+3, -0x1.545311722f122p+1, 0x1.58b8f556e3083p+2, -0x1.c854966bf9914p+1, -0x1.775a6b071f0a2p+3, -0x1.fa691f41204d2p+0, 0x1.8b17cfb6c9980p+1, -0x1.c566b8516a93ep+2, -0x1.869ed41149f1ep+0, 0x1.751c1d0d5921cp+0, -0x1.b23facba9369cp+0, -0x1.22eaf28a90e37p+2, -0x1.75668a81b7cb6p+3, 0x0.0p+0, 0x0.0p+0, -0x1.a83114f80a905p+1, -0x1.d30bc31210f38p+0, 0x1.1e3a5da088bacp+3, 0x1.dbcb1621fde51p-19, 3.1273053650451214e+8 },
+    { 6, -0x1.36ae7e63ab1adp+3, 0x1.4726acacfdd0cp+2, -0x1.40906ed5046f6p+2, -0x1.f3dac4406f188p+2, 0x1.3f7e4b3b13440p+1, -0x1.8e4708231be88p+1, -0x1.138299b29a354p+3, -0x1.b3ade8772a592p+2, 0x1.186012c2817b0p-1, -0x1.a8c64396ef598p+2, -0x1.22ab65b8499d2p+2, 0x1.0ed5c98f1e6c8p+2, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.36a9f1935a8bep+3, 0x1.470da84754bbcp+2, 0x1.265a81575d683p+3, 0x1.1866add9813bcp-11, 1.7353976851468056e+10 },
+    { 7, 0x1.311ccc90ba2eep+3, 0x1.29f5ed4073af2p+3, -0x1.5dec70f518390p+0, 0x1.305aac91aa5acp+3, -0x1.5f85717d24450p+2, -0x1.06df665121dacp+1, -0x1.29642e367e3ffp+3, 0x1.2654ebccd1760p+3, -0x1.162d5cbd0d6a0p+0, 0x1.026df19042940p-3, -0x1.77799da363ff8p+0, 0x1.a94602a34bc40p+2, 0x1.3143c5fe0c2cep+3, 0x1.4ec6a17f4caa4p+1, 0x0.0p+0, 0x0.0p+0, -0x1.1f148f582663dp+2, 0x1.0d0ff833bc252p+2, 0x1.d1d46fe861732p+2, 0x1.e503df6aadc4cp-7, 8.2840705001716181e+5 },
+    { 6, -0x1.1a60a58500ffap+3, -0x1.01c8cd6be4030p+2, 0x1.2b754740f8750p+3, 0x1.e0af0fa797264p+2, -0x1.efa676e95e0e0p+1, 0x1.cae6002c3b3c0p+2, -0x1.e57817da80eacp+1, 0x1.19250447d4940p+3, 0x1.381e2f79502ccp+2, -0x1.ad32b116701d0p+0, -0x1.3cfb4c0b232e0p+2, -0x1.3a92980324826p+3, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.a23bf51b5e3dbp+1, 0x1.9eed672687724p-3, 0x1.1e26e65bd61c0p+3, 0x1.7f63100ea227fp-3, 2.3987830511494925e+2 },
+    { 8, 0x1.3ac8e8e2d6f00p+1, -0x1.280c8de1c332cp+3, -0x1.7f7a7c287db62p+2, -0x1.009faf3f89ffep+3, 0x1.77b82d2f753a0p+0, 0x1.fb9aa9e545a30p+2, 0x1.d404037c3c658p+0, -0x1.395031e959180p-3, 0x1.184a5e0546cf6p+3, -0x1.1971ece141ba4p+1, 0x1.5079bbfdf3800p-4, -0x1.34fdeb75f8ebdp+3, 0x1.1f0c7156eb3bcp+1, -0x1.f418f3c034b70p+0, -0x1.17deab7d1ae96p+2, -0x1.b7159cbfdd0fap+2, 0x1.5312254630525p+0, -0x1.404007df29f9ap+2, 0x1.62b804eb39c9ep+1, 0x1.1e1f170e8de3ep-3, 9.6450680511489263e+2 },
+    { 6, 0x1.1499986bcf642p+3, -0x1.8fbe95db60b24p+1, 0x1.e9769ac607e50p+2, 0x1.df00876afc510p+1, -0x1.3d7756520b840p-2, 0x1.36b9ab1a9a04ap+3, -0x1.53a905b58c614p+2, 0x1.20986ea676cd6p+2, -0x1.09cdfdb55bcfdp+3, -0x1.a6ca9fa55a020p+2, 0x1.07083d0b0e83ep+3, -0x1.6f6694f51e503p+2, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.50fb2e418fcfbp+1, 0x1.0ccb96985940fp+1, 0x1.1e0f39be3534cp+3, 0x1.25d2e79b6c586p-5, 5.4521070731769513e+4 },
+    { 7, 0x1.65cf9dd8b06eep+2, 0x1.1356cc8df660ep+2, -0x1.cb0bc54b07580p-3, 0x1.99615060bfc50p+0, 0x1.59ec8e30af1a8p+2, -0x1.caf109b379d50p+1, -0x1.de36a7d127fd8p+0, -0x1.329c4f6ad37d2p+1, 0x1.3a63ad2f0c9fep+3, -0x1.c36b6f7b70655p+2, -0x1.dffa58e974d72p+2, -0x1.ed3296fd91fb0p+2, 0x1.bf874ff46b160p+0, 0x1.10bef22e3e406p+3, 0x0.0p+0, 0x0.0p+0, 0x1.18f01fb344d10p-2, -0x1.8af0b84567d14p+1, 0x1.25920668deae6p+3, 0x1.8301fe6c0247dp-19, 1.4982437491235708e+2 },
+    { 3, 0x1.6f60f70751fd8p+2, 0x1.a38b11cf516d0p+2, 0x1.115bbffcbee1ap+2, 0x1.cf58b3a141658p+2, 0x1.3e17ee6dd1ee1p+4, -0x1.1d640efb8f280p-5, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.67877d372f146p+2, 0x1.a760021718f6fp+2, 0x1.f736e114584d4p+1, 0x1.a27ebeb2901fep-3, 2.3788757529666296e+2 },
+    { 8, 0x1.b99fcb3074160p+2, -0x1.4c4603391c5c0p+0, 0x1.29676e6e431e4p+3, 0x1.884dc7bb3e03cp+2, 0x1.b78e7b8bce1a0p-1, 0x1.977cf6af0b348p+2, 0x1.01120d222eb70p+0, 0x1.0edcaccc52554p+2, -0x1.dafba9dff56bcp+1, -0x1.7640d757ac062p+2, -0x1.d36a06f352500p+1, -0x1.2e8d4def28d59p+3, 0x1.6f2e44dd36a00p+2, 0x1.1062e7f7a4dc6p+3, 0x1.21e6303f73888p+2, -0x1.cc281ff00cbc8p+1, 0x1.b9f688741a8cdp+2, -0x1.480da6861f9fdp+0, 0x1.0725bd9f5bc62p+3, 0x1.d2ec00606a87fp-13, 2.4161598606207798e+11 },
+    { 7, 0x1.d68bb42e1c410p+2, -0x1.3e4216b0da190p-1, -0x1.71153a6d17ad2p+1, -0x1.9579922957f8cp+2, -0x1.75f800aed4208p+2, -0x1.8100ef389439fp+2, -0x1.65369625f6458p+1, 0x1.9992142ced064p+2, -0x1.06c646f15471ep+3, 0x1.4434fb27aa134p+2, -0x1.06165fcbd6d30p+3, 0x1.7cb4339bd17b0p+0, -0x1.9c751f12f7074p+1, -0x1.5ce4f8c185ffcp+2, 0x0.0p+0, 0x0.0p+0, 0x1.67c8564d24472p+1, -0x1.6e944c044d817p+1, 0x1.fbbf9caacb6fep+1, 0x1.42be861162cfap-1, 1.0637731815673526e+1 },
+    { 3, 0x1.c4de450e94d80p-1, 0x1.9467ca84d7e40p+0, 0x1.eb54053ae87a0p+0, -0x1.4646493cc66f2p+2, -0x1.32f5eb4f56c43p+3, -0x1.47fcf3dfb75a0p+2, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.ba12b92105c82p+0, -0x1.dd75727c243fdp+1, 0x1.0acc9ecb7e7eep+3, 0x1.6c90aa1f698a2p-19, 7.8576085940996603e+16 },
+    { 6, -0x1.3f22c0afcf300p-1, 0x1.cbaad4f8ab324p+2, -0x1.fecdcc0fc571ep+2, 0x1.6383c77f32862p+2, -0x1.b8149c2753656p+1, 0x1.7bb35afc0c0c0p-3, 0x1.a70891776ffe4p+1, -0x1.9a27ac63ce7aep+2, -0x1.c08f37426aaa4p+2, -0x1.cad4c4fc8d4e8p+2, 0x1.d3e5ff732a5a4p+2, -0x1.f19afdddcc938p+1, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.13f09343e135bp-7, -0x1.5e457dba4e7c4p+2, 0x1.f1fc5e82085adp+2, 0x1.275e490b9d57ap-6, 4.5106312918800866e+5 },
+    { 5, 0x1.9aeb0ef07e7f0p+2, 0x1.3c3b08813be7cp+1, 0x1.b8d3e4e24a090p+1, 0x1.0f1c9e1a0f520p+0, 0x1.1bd2e15bb1ddcp+3, 0x1.37a37c572ae8cp+3, -0x1.790b56437ec6fp+2, -0x1.015fcddac725ep+2, 0x1.7febd9ca1bab0p-1, -0x1.20ec2056d0654p+3, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.3e01e7c2147aap+2, 0x1.8f293118c9f05p+1, 0x1.001ccfe2a5ee7p+2, 0x1.30bc704a9aaa2p-3, 8.1865127416508109e+2 },
+    { 6, 0x1.c1a794b616ef0p+2, -0x1.de1be0f217420p-1, -0x1.0afb33f4630a8p+1, -0x1.9d01ca091d474p+1, -0x1.35ccb01246530p+2, -0x1.3060e9308dfc8p+3, 0x1.76e2292a71d28p+1, -0x1.aa941a0f290b0p+0, 0x1.697d978c1a600p+0, -0x1.181d3958a9ea0p+3, -0x1.735843c6609e8p+1, -0x1.ceff0fc10857ap+2, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.10dd9a41cadc4p+1, -0x1.f857e769451eep+1, 0x1.8eb1fe944dafdp+2, 0x1.7a0ddb043c8e3p-18, 2.6095833351193508e-1 },
+    { 7, 0x1.f715d187d0780p+2, 0x1.0d14288310bb2p+3, 0x1.1665604b1919ep+3, -0x1.8d5218540f34cp+0, -0x1.528e99e926ed0p+2, -0x1.8d14ec526fc3dp+3, 0x1.020e9245ac9f0p+2, -0x1.ef9c51743bfb0p+1, 0x1.29756b836018ep+2, -0x1.49914c93a045cp+4, 0x1.5b6ee435c2b94p+1, -0x1.11b59d9fd83d7p+4, 0x1.d3c54cfc51f30p+1, -0x1.08ef53fd34f9ap+4, 0x0.0p+0, 0x0.0p+0, 0x1.b734c897036efp+1, -0x1.192a687b6805cp+4, 0x1.d0bc8aa7e9210p+1, 0x1.5bf6ec3bc9500p-16, 2.9872085708713301 },
+    { 5, 0x1.ecf221dfdc768p+1, 0x1.beb569385ef04p+2, -0x1.48aad50b248f8p+1, 0x1.01a44d9034436p+2, 0x1.2e9d7d0a5d524p+2, 0x1.e43d053662028p+0, 0x1.c808e493b811cp+2, 0x1.fba75200fa114p+2, 0x1.267350391db8cp+3, 0x1.6cb61df168120p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.eb13da771aaf1p+1, 0x1.be472d197e34cp+2, 0x1.322aa1d89312dp+2, 0x1.7f2ea0f9a1ee9p-17, 1.7906166503514925e+15 },
+    { 7, 0x1.ba31f87a5e21cp+2, 0x1.c4d7a6a6445e0p-1, 0x1.3c5bec7341b6cp+3, 0x1.ef1535cfed080p-2, -0x1.0624921f5d500p+3, -0x1.395d54db72bfep+2, -0x1.fea91a7532201p+2, 0x1.2f3dda720edd2p+2, -0x1.0a6b53433eb16p+3, 0x1.2fe2a74b214dcp+3, 0x1.2c4e677e0f822p+3, 0x1.2b4551cd6af9cp+1, 0x1.2ac0b394c702ep+3, 0x1.ddc550a021674p+1, 0x0.0p+0, 0x0.0p+0, 0x1.001148cf2fea0p+2, 0x1.1c2a218564bacp+2, 0x1.4b6309ca8b554p+2, 0x1.a0bc10229074fp-19, 8.9088087355078819e+16 },
+    { 5, -0x1.3cc79faf26150p+0, 0x1.3959bbe2d7d6cp+1, -0x1.ece428cfbfac0p-3, -0x1.709ee1ccee1c9p+2, -0x1.5ff23c7f90be0p+0, 0x1.5cb7f10a86df0p-1, 0x1.05f31009727bcp+3, 0x1.9ae7a45e8d5a8p+1, -0x1.1c944bf8490edp+2, -0x1.3625305022ab0p+1, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, -0x1.ff22c845485c0p-1, -0x1.abab60e0998b1p-1, 0x1.f80d8ceaec2bap+1, 0x1.29aef5a34379fp-9, 1.3406292412991838e+8 },
+    { 5, -0x1.778b680457f8dp+2, -0x1.137ac2c8411bcp+2, 0x1.b18e4700928e0p-1, -0x1.2245674e37e24p+2, 0x1.b6fa9ee4bfa30p+0, -0x1.3edee93ad2be2p+2, 0x1.d5d45aced8cd8p+1, 0x1.74989b49cc6f6p+2, 0x1.8b13f228d0744p+2, 0x1.2f1d436d7038ap+3, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.b655da8dca4c1p+0, -0x1.5ca3922c90c1bp+0, 0x1.116eaab3e03ddp+2, 0x1.eaaf1e2d12179p-10, 5.8216576510701994e+6 }
+};
+
+/* The quadrature on those curves: to 1e-11 at the default 16 panels and
+ * beyond, 1e-8 at 8 (and 1e-4 at 4), plus twice the relative rounding
+ * 2.2e-16 max |p_i - c| / d_min of the integrand near the centre.  The
+ * map-level cost (PHF_RADAR_DEFAULT_PANELS) is the same. */
+START_TEST(radar_bezier_quadrature_matches_the_high_precision_truth)
+{
+    static const int panels[5] = { 4, 8, PHF_RADAR_DEFAULT_PANELS, 64, PHF_RADAR_MAX_PANELS };
+    size_t i;
+    for (i = 0; i < sizeof radar_curve_truth / sizeof radar_curve_truth[0]; ++i) {
+        const double *row = radar_curve_truth[i];
+        int n = (int)row[0], k;
+        phf_vec2 p[8];
+        phf_radar rad;
+        phf_threat_map m;
+        phf_real total;
+        double dmin = row[20], truth = row[21], q = 0.0, floor;
+        for (k = 0; k < n; ++k) p[k] = phf_v2(row[1 + 2 * k], row[2 + 2 * k]);
+        rad.center = phf_v2(row[17], row[18]);
+        rad.radius = row[19];
+        for (k = 0; k < n; ++k) q = fmax(q, hypot(p[k].x - rad.center.x, p[k].y - rad.center.y));
+        floor = 2.0 * 2.2e-16 * q / dmin;
+        for (k = 0; k < 5; ++k) {
+            phf_real c;
+            double tol = (panels[k] < 8 ? 1e-4 : panels[k] < PHF_RADAR_DEFAULT_PANELS ? 1e-8 : 1e-11) + floor;
+            ck_assert_ok(phf_radar_cost_bezier(&rad, p, n, dmin, panels[k], &c));
+            ck_assert_msg(fabs(c - truth) <= tol * truth, "row %d (degree %d, d_min %g), %d panels: %.17g, "
+                          "truth %.17g, rel. error %.3g > %.3g", (int)i, n - 1, dmin, panels[k], c, truth,
+                          fabs(c - truth) / truth, tol);
+        }
+        empty_map(&m);
+        m.n_radars = 1;
+        m.radar[0] = rad;
+        ck_assert_ok(phf_map_radar_cost_bezier(&m, p, n, dmin, 0, &total));
+        ck_assert(fabs(total - truth) <= (1e-11 + floor) * truth);
+    }
 }
 END_TEST
 
@@ -1383,7 +1566,10 @@ static Suite *make_suite(void)
     tcase_add_test(tc, radar_segment_closed_form_matches_adaptive_quadrature);
     tcase_add_test(tc, radar_segment_special_cases);
     tcase_add_test(tc, radar_bezier_quadrature_matches_closed_form_on_straight_curves);
+    tcase_add_test(tc, radar_bezier_quadrature_on_lines_through_near_and_grazing_the_circles);
+    tcase_add_test(tc, radar_bezier_through_the_centre_review_case);
     tcase_add_test(tc, radar_bezier_quadrature_matches_adaptive_quadrature_on_curves);
+    tcase_add_test(tc, radar_bezier_quadrature_matches_the_high_precision_truth);
     tcase_add_test(tc, sampling_rule_converges_to_the_exact_cost);
     tcase_add_test(tc, map_radar_cost_sums_the_radars);
     tcase_add_test(tc, invalid_inputs_give_status);

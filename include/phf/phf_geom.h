@@ -61,8 +61,8 @@ PHF_API size_t phf_sizeof_threat_map(void);
  * most panels one call may ask for. */
 #define PHF_RADAR_GL_NODES 8
 #define PHF_RADAR_MAX_PANELS 256
-/* Panels the map-level Bezier radar cost uses (relative error ~1e-6 in the
- * tests; 8 panels ~1e-4, 64 panels ~1e-13). */
+/* Panels the map-level Bezier radar cost uses (relative error below 1e-11
+ * in the tests; 8 panels 1e-8, 4 panels 1e-4; see phf_radar_cost_bezier). */
 #define PHF_RADAR_DEFAULT_PANELS 16
 /* Most samples (N_p, or Bezier chords) one call may ask for. */
 #define PHF_GEOM_MAX_SAMPLES 100000
@@ -219,15 +219,38 @@ PHF_API PHF_WARN_UNUSED phf_status phf_bezier_violation(const phf_threat_map *ma
 PHF_API PHF_WARN_UNUSED phf_status phf_radar_cost_segment(const phf_radar *radar, phf_vec2 a, phf_vec2 b,
                                                           phf_real d_min, phf_real *cost);
 
-/* Bezier curve (n_ctrl control points), ds = |r'(t)| dt: the parameter
- * range is clipped to the disc, and split where the curve crosses the
- * d_min circle (the integrand's kink): crossings of |r(t) - c| = R are
- * isolated with a Lipschitz bound of |r(t) - c|^2 (no crossing is missed
- * unless the curve dips in and out within 2^-16 of the parameter range, a
- * graze whose cost is negligible), then bisected.  The parts inside share
- * n_panels (1 .. PHF_RADAR_MAX_PANELS) panels of PHF_RADAR_GL_NODES-point
- * Gauss-Legendre in proportion to their parameter length (at least one
- * each); the error falls geometrically with n_panels. */
+/* Bezier curve (n_ctrl control points), ds = |r'(t)| dt.  The parameter
+ * range is split where the curve crosses the disc's edge and the d_min
+ * circle (the integrand's jump and kink), found by subdividing the curve:
+ * a piece is dismissed when the hull of its control points lies inside or
+ * outside the circle, and crosses it at most once when d is monotone on it
+ * (a bilinear bound over the hulls of the points and of their
+ * differences); a crossing is missed only where the curve dips in and out
+ * within 2^-50 of the parameter range (a graze), or past 4096 pieces.  The
+ * parts inside the disc share n_panels (1 .. PHF_RADAR_MAX_PANELS) panels
+ * in proportion to their parameter length (at least one each), and every
+ * panel is then halved until it is short against the integrand's local
+ * scales, bounded from the hulls of its own control points and of those
+ * of r', r'' and r''': its length against the distance d to the centre (at
+ * least d_min; the integrand peaks as 1/d^4) and |r'| against |r''| (a
+ * slow point, a near-cusp), by the factor 8 / n_panels.  So the panels
+ * grade geometrically towards every closest approach, wherever it lies;
+ * each has PHF_RADAR_GL_NODES-point Gauss-Legendre.
+ * Accuracy, relative, as tested (lines of degree 1 .. 5 through, near and
+ * grazing the centre, the d_min circle and the disc's edge against the
+ * closed form; random curves of degree 2 .. 7 with the centre on, near or
+ * within d_min of them, near-cusps, against an independent quadrature in
+ * long double; d_min from 1e-6 to 1 km): below 1e-11 at 16 panels and
+ * more, 1e-8 at 8, 1e-4 at 4, plus what the rounding of the curve's points
+ * makes of the integral: about 2e-16 max|p_i - c| / max(h, d_min) where the
+ * curve passes the centre at h (1e-9 for d_min = 1e-6 km and points 5 km
+ * away), and more where it grazes a circle's edge (the length inside is
+ * then ill-conditioned).  Not certified: no error bound is computed.
+ * Work at 16 panels: about 16 panels (8 evaluations each) plus 7 per
+ * decade of R / max(h, d_min) on each side of each closest approach
+ * (proportionally more at more panels); the refinement stops at 50
+ * halvings of a panel and after 8192 panels in all (bounded work; the
+ * accuracy is then not kept). */
 PHF_API PHF_WARN_UNUSED phf_status phf_radar_cost_bezier(const phf_radar *radar, const phf_vec2 *ctrl,
                                                          int n_ctrl, phf_real d_min, int n_panels,
                                                          phf_real *cost);
