@@ -1360,17 +1360,24 @@ static phf_real max_norm(const phf_vec2 *p, int n)
  * once, where its ends' sides differ; any other piece is halved. */
 static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
 {
-    struct { phf_real a, b; int depth; } stack[RADAR_CROSS_DEPTH + 2];
+    /* Pieces are taken left to right: the stack holds the right ends still
+     * to reach (and their depths); a piece starts where the last ended. */
+    phf_real ends[RADAR_CROSS_DEPTH + 2], a = PHF_R(0.0);
+    unsigned char depths[RADAR_CROSS_DEPTH + 2];
     int top = 1, nc = 0, pieces = 0, cls = !(rc_dist(rc, PHF_R(0.0)) > rho), n = rc->n;
-    stack[0].a = PHF_R(0.0); stack[0].b = PHF_R(1.0); stack[0].depth = 0;
+    ends[0] = PHF_R(1.0);
+    depths[0] = 0;
     while (top > 0) {
-        phf_real a = stack[top - 1].a, b = stack[top - 1].b, m = PHF_R(0.5) * (a + b), mn, mx;
+        phf_real b = ends[top - 1], m = PHF_R(0.5) * (a + b), mn, mx;
         phf_vec2 P[PHF_GEOM_MAX_BEZIER_POINTS];
-        int depth = stack[top - 1].depth, i, j, in_a, in_b;
+        int depth = depths[top - 1], i, j, in_a, in_b;
         --top;
         ++pieces;
         bez_restrict(rc->deriv[0], n, a, b, P);
-        if (hull_lower(P, n) > rho || max_norm(P, n) < rho) continue;   /* wholly outside or inside */
+        if (hull_lower(P, n) > rho || max_norm(P, n) < rho) {        /* wholly outside or inside */
+            a = b;
+            continue;
+        }
         mn = mx = phf_v2_dot(P[0], phf_v2_sub(P[1], P[0]));
         for (i = 0; i < n; ++i)
             for (j = 0; j + 1 < n; ++j) {
@@ -1380,8 +1387,8 @@ static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
             }
         if (!(mn > PHF_R(0.0) || mx < PHF_R(0.0)) && depth < RADAR_CROSS_DEPTH &&
             pieces + top < RADAR_CROSS_PIECES && m > a && m < b) {
-            stack[top].a = m; stack[top].b = b; stack[top].depth = depth + 1;
-            stack[top + 1].a = a; stack[top + 1].b = m; stack[top + 1].depth = depth + 1;
+            ends[top] = b; ends[top + 1] = m;
+            depths[top] = depths[top + 1] = (unsigned char)(depth + 1);
             top += 2;
             continue;
         }
@@ -1393,6 +1400,7 @@ static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
             tc[nc++] = rc_bisect(rc, a, b, rho, in_a);
             cls = in_b;
         }
+        a = b;
     }
     return nc;
 }
@@ -1484,7 +1492,7 @@ static void rc_init(radar_curve *rc, const phf_radar *rad, const phf_vec2 *ctrl,
 static phf_real radar_bezier(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min, int n_panels)
 {
     phf_real tr[RADAR_MAX_CROSSINGS], td[RADAR_MAX_CROSSINGS], brk[2 * RADAR_MAX_CROSSINGS + 2];
-    int kind[2 * RADAR_MAX_CROSSINGS + 1];
+    unsigned char kind[2 * RADAR_MAX_CROSSINGS + 1];
     radar_curve rc;
     phf_real sum = PHF_R(0.0), inside_len = PHF_R(0.0), R = rad->radius, rho_in = phf_min(d_min, rad->radius);
     int nr, nd, i = 0, j = 0, nb = 0, k, budget = RADAR_PANEL_BUDGET;
@@ -1501,7 +1509,7 @@ static phf_real radar_bezier(const phf_radar *rad, const phf_vec2 *ctrl, int n, 
     brk[nb] = PHF_R(1.0);
     for (k = 0; k < nb; ++k) {
         phf_real d = rc_dist(&rc, PHF_R(0.5) * (brk[k] + brk[k + 1]));
-        kind[k] = d > R ? 0 : (d > rho_in ? 1 : 2);         /* outside, between, inside d_min */
+        kind[k] = (unsigned char)(d > R ? 0 : (d > rho_in ? 1 : 2));   /* outside, between, inside d_min */
         if (kind[k] && brk[k + 1] > brk[k]) inside_len += brk[k + 1] - brk[k];
     }
     for (k = 0; k < nb; ++k) {
