@@ -330,7 +330,8 @@ PHF_API PHF_WARN_UNUSED phf_status phf_plan(const phf_scenario *sc, const phf_pl
  * finiteness that phf_ph5.h's functions check is checked). */
 
 /* Per-UAV reference path: calls `fn` with samples of the UAV in `slot`
- * every dt seconds of centre time (t = s / V_f), the last one at the goal.
+ * every dt seconds of centre time (t = 1000 s / V_f: s km of the centre
+ * path's arc length, V_f m/s), the last one at the goal.
  * Stops early when fn returns nonzero.  `f` is validated first
  * (phf_formation_validate's statuses), then dt > 0 and 0 <= slot <
  * f->n_slots (PHF_E_BAD_ARG), then the result's shape (above);
