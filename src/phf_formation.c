@@ -5,47 +5,79 @@
 /* m/s times 1/km = 1/(1000 s): the factor between V kappa and rad/s. */
 #define M_PER_KM PHF_R(1000.0)
 
-phf_status phf_uav_limits_validate(const phf_uav_limits *lim)
+/* The checks of phf_uav_limits_validate (lim not NULL), naming the field at
+ * fault as phf_formation_validate_named does. */
+static phf_status limits_check(const phf_uav_limits *lim, const char **input)
 {
-    if (!lim) return PHF_E_NULL;
-    if (!phf_isfinite(lim->speed_min) || !phf_isfinite(lim->speed_max) ||
-        !phf_isfinite(lim->turn_rate_max))
-        return PHF_E_NONFINITE;
-    if (!(lim->speed_min > PHF_R(0.0)) || !(lim->speed_max > lim->speed_min) ||
-        !(lim->turn_rate_max > PHF_R(0.0)))
-        return PHF_E_BAD_ARG;
+    if (!phf_isfinite(lim->speed_min)) { *input = "formation.uav[].speed_min"; return PHF_E_NONFINITE; }
+    if (!phf_isfinite(lim->speed_max)) { *input = "formation.uav[].speed_max"; return PHF_E_NONFINITE; }
+    if (!phf_isfinite(lim->turn_rate_max)) { *input = "formation.uav[].turn_rate_max"; return PHF_E_NONFINITE; }
+    if (!(lim->speed_min > PHF_R(0.0))) { *input = "formation.uav[].speed_min"; return PHF_E_BAD_ARG; }
+    if (!(lim->speed_max > lim->speed_min)) { *input = "formation.uav[].speed_max"; return PHF_E_BAD_ARG; }
+    if (!(lim->turn_rate_max > PHF_R(0.0))) { *input = "formation.uav[].turn_rate_max"; return PHF_E_BAD_ARG; }
     return PHF_OK;
 }
 
-phf_status phf_formation_validate(const phf_formation *f)
+phf_status phf_uav_limits_validate(const phf_uav_limits *lim)
+{
+    const char *input;
+    if (!lim) return PHF_E_NULL;
+    return limits_check(lim, &input);
+}
+
+/* The status of the first check that fails, its field into *input and its
+ * slot (or -1) into *index. */
+static phf_status named(const char *field, int slot, phf_status st, const char **input, int *index)
+{
+    *input = field;
+    *index = slot;
+    return st;
+}
+
+phf_status phf_formation_validate_named(const phf_formation *f, const char **input, int *index)
 {
     int i, j;
     phf_real tol;
-    if (!f) return PHF_E_NULL;
-    if (f->n_slots < 1) return PHF_E_BAD_ARG;
-    if (f->n_slots > PHF_MAX_SLOTS) return PHF_E_CAPACITY;
-    if (!phf_isfinite(f->speed) || !phf_isfinite(f->safety_radius)) return PHF_E_NONFINITE;
+    *input = NULL;
+    *index = -1;
+    if (!f) return named("formation", -1, PHF_E_NULL, input, index);
+    if (f->n_slots < 1) return named("formation.n_slots", -1, PHF_E_BAD_ARG, input, index);
+    if (f->n_slots > PHF_MAX_SLOTS) return named("formation.n_slots", -1, PHF_E_CAPACITY, input, index);
+    if (!phf_isfinite(f->speed)) return named("formation.speed", -1, PHF_E_NONFINITE, input, index);
+    if (!phf_isfinite(f->safety_radius))
+        return named("formation.safety_radius", -1, PHF_E_NONFINITE, input, index);
     for (i = 0; i < f->n_slots; ++i) {
-        if (!phf_v2_isfinite(f->slot[i])) return PHF_E_NONFINITE;
+        if (!phf_v2_isfinite(f->slot[i]))
+            return named("formation.slot[]", i, PHF_E_NONFINITE, input, index);
     }
     for (i = 0; i < f->n_slots; ++i) {
-        phf_status st = phf_uav_limits_validate(&f->uav[i]);
-        if (st != PHF_OK) return st;
+        phf_status st = limits_check(&f->uav[i], input);
+        if (st != PHF_OK) { *index = i; return st; }
     }
-    if (!(f->speed > PHF_R(0.0)) || !(f->safety_radius >= PHF_R(0.0))) return PHF_E_BAD_ARG;
+    if (!(f->speed > PHF_R(0.0))) return named("formation.speed", -1, PHF_E_BAD_ARG, input, index);
+    if (!(f->safety_radius >= PHF_R(0.0)))
+        return named("formation.safety_radius", -1, PHF_E_BAD_ARG, input, index);
     tol = f->safety_radius * (PHF_R(1.0) + PHF_R(1e-12));
     for (i = 0; i < f->n_slots; ++i) {
-        if (phf_v2_norm(f->slot[i]) > tol) return PHF_E_BAD_ARG;
+        if (phf_v2_norm(f->slot[i]) > tol)
+            return named("formation.slot[]", i, PHF_E_BAD_ARG, input, index);
     }
     for (i = 1; i < f->n_slots; ++i) {
         for (j = 0; j < i; ++j) {
             phf_vec2 d = phf_v2_sub(f->slot[i], f->slot[j]);
             if (!(d.x < PHF_R(0.0)) && !(d.x > PHF_R(0.0)) &&
                 !(d.y < PHF_R(0.0)) && !(d.y > PHF_R(0.0)))
-                return PHF_E_DEGENERATE;
+                return named("formation.slot[]", i, PHF_E_DEGENERATE, input, index);
         }
     }
     return PHF_OK;
+}
+
+phf_status phf_formation_validate(const phf_formation *f)
+{
+    const char *input;
+    int index;
+    return phf_formation_validate_named(f, &input, &index);
 }
 
 /* Relative speed margins of a UAV flying at V_f: above = (V_max/V_f)^2 - 1,

@@ -5,6 +5,13 @@
 
 #include "phf/phf_formation.h"
 
+/* phf_formation_validate naming the input at fault: on a status other than
+ * PHF_OK, *input is the field as phf_plan.h lists it (a static string:
+ * "formation.speed", "formation.uav[].speed_min", ...; "[]" is the slot in
+ * *index, else -1); NULL and -1 with PHF_OK.  Same checks, order and
+ * statuses as phf_formation_validate. */
+phf_status phf_formation_validate_named(const phf_formation *f, const char **input, int *index);
+
 /* phf_uav_limits_violation without the argument checks, for fitness
  * functions whose limits were validated once: the worst normalised excess
  * (<= 0 inside the limits) and which limit (a phf_formation_limit). */

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "phf/phf_optim.h"
 #include "phf/phf_math.h"
+#include "phf_internal_optim.h"
 
 phf_real phf_opt_worst_fitness(void)
 {
@@ -28,17 +29,40 @@ phf_status phf_opt_settings_default(phf_opt_settings *settings)
     return PHF_OK;
 }
 
-/* 0 <= lo <= hi <= 1, both finite. */
-static phf_status check_probability_range(phf_real lo, phf_real hi)
+/* The status st about PHF_OPT_FIELD_* f, into *field (field may be NULL). */
+static phf_status fault(phf_status st, int f, int *field)
 {
-    if (!phf_isfinite(lo) || !phf_isfinite(hi)) return PHF_E_NONFINITE;
-    if (lo < PHF_R(0.0) || hi > PHF_R(1.0) || hi < lo) return PHF_E_BAD_ARG;
+    if (field) *field = f;
+    return st;
+}
+
+/* 0 <= lo <= hi <= 1, both finite; lo is field lo_field, hi the next. */
+static phf_status check_probability_range(phf_real lo, phf_real hi, int lo_field, int *field)
+{
+    if (!phf_isfinite(lo)) return fault(PHF_E_NONFINITE, lo_field, field);
+    if (!phf_isfinite(hi)) return fault(PHF_E_NONFINITE, lo_field + 1, field);
+    if (lo < PHF_R(0.0)) return fault(PHF_E_BAD_ARG, lo_field, field);
+    if (hi > PHF_R(1.0) || hi < lo) return fault(PHF_E_BAD_ARG, lo_field + 1, field);
     return PHF_OK;
+}
+
+phf_status phf_opt_settings_check(const phf_opt_settings *s, int *field)
+{
+    phf_status st;
+    if (s->populations > PHF_MAX_POPULATIONS) return fault(PHF_E_CAPACITY, PHF_OPT_FIELD_POPULATIONS, field);
+    if (s->particles > PHF_MAX_PARTICLES) return fault(PHF_E_CAPACITY, PHF_OPT_FIELD_PARTICLES, field);
+    if (s->generations > PHF_MAX_GENERATIONS) return fault(PHF_E_CAPACITY, PHF_OPT_FIELD_GENERATIONS, field);
+    if (s->populations < 1) return fault(PHF_E_BAD_ARG, PHF_OPT_FIELD_POPULATIONS, field);
+    if (s->particles < 2) return fault(PHF_E_BAD_ARG, PHF_OPT_FIELD_PARTICLES, field);
+    if (s->generations < 1) return fault(PHF_E_BAD_ARG, PHF_OPT_FIELD_GENERATIONS, field);
+    if (s->migration_interval < 0) return fault(PHF_E_BAD_ARG, PHF_OPT_FIELD_MIGRATION_INTERVAL, field);
+    st = check_probability_range(s->crossover_min, s->crossover_max, PHF_OPT_FIELD_CROSSOVER_MIN, field);
+    if (st != PHF_OK) return st;
+    return check_probability_range(s->mutation_min, s->mutation_max, PHF_OPT_FIELD_MUTATION_MIN, field);
 }
 
 phf_status phf_opt_check(const phf_opt_problem *problem, const phf_opt_settings *settings)
 {
-    phf_status st;
     int j;
     if (!problem || !settings || !problem->fitness) return PHF_E_NULL;
     if (problem->dim > PHF_MAX_DIM) return PHF_E_CAPACITY;
@@ -50,15 +74,7 @@ phf_status phf_opt_check(const phf_opt_problem *problem, const phf_opt_settings 
         if (problem->x0 && !phf_isfinite(problem->x0[j])) return PHF_E_NONFINITE;
     }
     if (problem->max_evaluations < 0) return PHF_E_BAD_ARG;
-    if (settings->populations > PHF_MAX_POPULATIONS || settings->particles > PHF_MAX_PARTICLES
-        || settings->generations > PHF_MAX_GENERATIONS)
-        return PHF_E_CAPACITY;
-    if (settings->populations < 1 || settings->particles < 2 || settings->generations < 1
-        || settings->migration_interval < 0)
-        return PHF_E_BAD_ARG;
-    st = check_probability_range(settings->crossover_min, settings->crossover_max);
-    if (st != PHF_OK) return st;
-    return check_probability_range(settings->mutation_min, settings->mutation_max);
+    return phf_opt_settings_check(settings, NULL);
 }
 
 phf_status phf_opt_run(const phf_optimizer *opt, const phf_opt_problem *problem,
