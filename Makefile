@@ -164,8 +164,9 @@ test-install: lib
 # capacities.
 test-options:
 	@$(MAKE) -s BUILD=$(BUILD)/opt-nog2 CPPFLAGS="$(CPPFLAGS) -DPHF_WITH_G2=0" \
-	  $(BUILD)/opt-nog2/tests/test_g2 $(BUILD)/opt-nog2/tests/test_plan >/dev/null
-	@echo "== PHF_WITH_G2=0"; $(BUILD)/opt-nog2/tests/test_g2 && $(BUILD)/opt-nog2/tests/test_plan
+	  $(BUILD)/opt-nog2/tests/test_g2 $(BUILD)/opt-nog2/tests/test_plan $(BUILD)/opt-nog2/tests/test_plan_errors >/dev/null
+	@echo "== PHF_WITH_G2=0"; $(BUILD)/opt-nog2/tests/test_g2 && $(BUILD)/opt-nog2/tests/test_plan && \
+	  $(BUILD)/opt-nog2/tests/test_plan_errors
 	@$(MAKE) -s BUILD=$(BUILD)/opt-caps CPPFLAGS="$(CPPFLAGS) -DPHF_MAX_GRAPH_VERTICES=256 -DPHF_MAX_WAYPOINTS=24 -DPHF_MAX_SLOTS=12" \
 	  $(BUILD)/opt-caps/tests/test_graph $(BUILD)/opt-caps/tests/test_plan $(BUILD)/opt-caps/tests/test_core >/dev/null
 	@echo "== PHF_MAX_GRAPH_VERTICES=256 PHF_MAX_WAYPOINTS=24 PHF_MAX_SLOTS=12"; \

@@ -68,9 +68,18 @@
 #include "phf/phf_plan.h"
 #include "phf_internal_formation.h"
 #include "phf_internal_geom.h"
+#include "phf_internal_optim.h"
 #include "phf_internal_plan.h"
 #include "phf_internal_ph.h"
 #include "phf_internal_screen.h"
+
+/* Keeps the frames of the failure diagnoses out of phf_plan's own, which
+ * is on the deepest call path (the stack budget). */
+#if defined(__GNUC__) || defined(__clang__)
+#define PLAN_NOINLINE __attribute__((noinline))
+#else
+#define PLAN_NOINLINE
+#endif
 
 #define PENALTY PHF_R(1000.0)
 /* G2: per leg whose curvature rate steps; below PENALTY, so that a path
@@ -114,24 +123,94 @@ phf_status phf_plan_settings_default(phf_plan_settings *s)
     return PHF_OK;
 }
 
-static phf_status check_settings(const phf_plan_settings *s)
+/* ---- Which input a status is about ------------------------------------------ */
+
+/* A cleared result (phf_plan.h): zeros, and -1 for "none". */
+static void clear_result(phf_plan_result *res)
 {
-    if (!phf_isfinite(s->w_length) || !phf_isfinite(s->w_bending) || !phf_isfinite(s->w_radar))
-        return PHF_E_NONFINITE;
-    if (!(s->w_length > PHF_R(0.0)) || s->w_bending < PHF_R(0.0) || s->w_radar < PHF_R(0.0))
-        return PHF_E_BAD_ARG;
-    if (s->samples_per_segment < 2 || s->samples_per_segment > 10000) return PHF_E_BAD_ARG;
-    if (s->continuity != PHF_CONTINUITY_G1 && s->continuity != PHF_CONTINUITY_G2) return PHF_E_BAD_ARG;
-    if (s->continuity == PHF_CONTINUITY_G2 && !PHF_WITH_G2) return PHF_E_BAD_ARG;   /* built G1-only */
-    if (s->max_evaluations < 0) return PHF_E_BAD_ARG;
-    if (s->n_warm_start < 0 || s->n_warm_start > PHF_MAX_WAYPOINTS) return PHF_E_BAD_ARG;
-    if (s->n_warm_start > 0 && !s->warm_start) return PHF_E_NULL;
+    memset(res, 0, sizeof *res);
+    res->violation.segment = res->violation.slot = res->violation.obstacle = res->violation.lead = -1;
+    res->input = NULL;
+    res->input_index = -1;
+}
+
+/* Status st about `input` (element `index`, or -1) into res. */
+static phf_status named(phf_plan_result *res, phf_status st, const char *input, int index)
+{
+    res->input = input;
+    res->input_index = index;
+    return st;
+}
+
+/* phf_opt_settings_check's fields, as phf_plan.h names them. */
+static const char *const opt_field_name[PHF_OPT_FIELDS] = {
+    "settings.opt.populations", "settings.opt.particles", "settings.opt.generations",
+    "settings.opt.migration_interval", "settings.opt.crossover_min", "settings.opt.crossover_max",
+    "settings.opt.mutation_min", "settings.opt.mutation_max"
+};
+
+static PLAN_NOINLINE phf_status check_settings(const phf_plan_settings *s, phf_plan_result *res)
+{
+    phf_status st;
+    int i, field;
+    if (!phf_isfinite(s->w_length)) return named(res, PHF_E_NONFINITE, "settings.w_length", -1);
+    if (!phf_isfinite(s->w_bending)) return named(res, PHF_E_NONFINITE, "settings.w_bending", -1);
+    if (!phf_isfinite(s->w_radar)) return named(res, PHF_E_NONFINITE, "settings.w_radar", -1);
+    if (!(s->w_length > PHF_R(0.0))) return named(res, PHF_E_BAD_ARG, "settings.w_length", -1);
+    if (s->w_bending < PHF_R(0.0)) return named(res, PHF_E_BAD_ARG, "settings.w_bending", -1);
+    if (s->w_radar < PHF_R(0.0)) return named(res, PHF_E_BAD_ARG, "settings.w_radar", -1);
+    if (s->samples_per_segment < 2 || s->samples_per_segment > 10000)
+        return named(res, PHF_E_BAD_ARG, "settings.samples_per_segment", -1);
+    if ((s->continuity != PHF_CONTINUITY_G1 && s->continuity != PHF_CONTINUITY_G2) ||
+        (s->continuity == PHF_CONTINUITY_G2 && !PHF_WITH_G2))   /* G2 in a G1-only build */
+        return named(res, PHF_E_BAD_ARG, "settings.continuity", -1);
+    if (s->max_evaluations < 0) return named(res, PHF_E_BAD_ARG, "settings.max_evaluations", -1);
+    if (s->n_warm_start < 0 || s->n_warm_start > PHF_MAX_WAYPOINTS)
+        return named(res, PHF_E_BAD_ARG, "settings.n_warm_start", -1);
+    if (s->n_warm_start > 0 && !s->warm_start) return named(res, PHF_E_NULL, "settings.warm_start", -1);
+    for (i = 0; i < s->n_warm_start; ++i) {
+        const phf_waypoint *w = &s->warm_start[i];
+        if (!phf_isfinite(w->x) || !phf_isfinite(w->y) || !phf_isfinite(w->heading) || !phf_isfinite(w->m) ||
+            !phf_isfinite(w->kappa))
+            return named(res, PHF_E_NONFINITE, "settings.warm_start[]", i);
+    }
+    /* Every optimiser run checks these (phf_opt_run); here they can be named. */
+    if ((st = phf_opt_settings_check(&s->opt, &field)) != PHF_OK) return named(res, st, opt_field_name[field], -1);
     return PHF_OK;
 }
 
-static phf_status check_pose(const phf_pose *p)
+static phf_status check_pose(const phf_pose *p, const char *const name[3], phf_plan_result *res)
 {
-    if (!phf_isfinite(p->x) || !phf_isfinite(p->y) || !phf_isfinite(p->heading)) return PHF_E_NONFINITE;
+    if (!phf_isfinite(p->x)) return named(res, PHF_E_NONFINITE, name[0], -1);
+    if (!phf_isfinite(p->y)) return named(res, PHF_E_NONFINITE, name[1], -1);
+    if (!phf_isfinite(p->heading)) return named(res, PHF_E_NONFINITE, name[2], -1);
+    return PHF_OK;
+}
+
+/* phf_threat_map_validate, naming the input at fault: in its order, the
+ * area (its rule, restated), the counts, then each rectangle and radar
+ * through a public function that checks it first. */
+static phf_status check_map(const phf_threat_map *map, phf_plan_result *res)
+{
+    const phf_real *a = map->area;
+    phf_real d;
+    phf_status st;
+    int i;
+    if (!phf_isfinite(a[0]) || !phf_isfinite(a[1]) || !phf_isfinite(a[2]) || !phf_isfinite(a[3]))
+        return named(res, PHF_E_NONFINITE, "map.area", -1);
+    if (a[0] > a[2] || a[1] > a[3]) return named(res, PHF_E_BAD_ARG, "map.area", -1);
+    if (map->n_rects < 0) return named(res, PHF_E_BAD_ARG, "map.n_rects", -1);
+    if (map->n_radars < 0) return named(res, PHF_E_BAD_ARG, "map.n_radars", -1);
+    if (map->n_rects > PHF_MAX_OBSTACLES) return named(res, PHF_E_CAPACITY, "map.n_rects", -1);
+    if (map->n_radars > PHF_MAX_RADARS) return named(res, PHF_E_CAPACITY, "map.n_radars", -1);
+    for (i = 0; i < map->n_rects; ++i)
+        if ((st = phf_point_rect_distance(phf_v2(PHF_R(0.0), PHF_R(0.0)), &map->rect[i], &d)) != PHF_OK)
+            return named(res, st, "map.rect[]", i);
+    for (i = 0; i < map->n_radars; ++i)
+        if ((st = phf_radar_cost_segment(&map->radar[i], phf_v2(PHF_R(0.0), PHF_R(0.0)),
+                                         phf_v2(PHF_R(0.0), PHF_R(0.0)), PHF_RADAR_MIN_D_MIN, &d)) != PHF_OK)
+            return named(res, st, "map.radar[]", i);
+    if ((st = phf_threat_map_validate(map)) != PHF_OK) return named(res, st, "map", -1);   /* not expected */
     return PHF_OK;
 }
 
@@ -349,7 +428,7 @@ static phf_real circle_curvature(const phf_plan_scratch *x, int i)
  * so its moduli scale with a third of the chord; its waypoint curvatures
  * range over the tightened limit, guessed from the circle through the
  * neighbours. */
-static void stage2_box(const phf_plan_scratch *x, phf_real *lo, phf_real *hi, phf_real *guess)
+static PLAN_NOINLINE void stage2_box(const phf_plan_scratch *x, phf_real *lo, phf_real *hi, phf_real *guess)
 {
     int i, n = x->n;
     phf_real klim = x->kappa_max * (PHF_R(1.0) - MARGIN);
@@ -598,6 +677,21 @@ static const phf_optimizer *chosen_optimizer(phf_plan_scratch *x)
     return &x->builtin;
 }
 
+/* A status st of the optimiser run, named (phf_plan.h): the settings were
+ * checked (check_settings), so it is about the problem built from the
+ * scenario ("sc": e.g. an overflow), the budget below the built-in
+ * optimisers' initial population, or the optimiser's own reason. */
+static PLAN_NOINLINE phf_status optimizer_failed(const phf_plan_scratch *x, const phf_opt_problem *pb,
+                                                 phf_status st, phf_plan_result *res)
+{
+    const phf_plan_settings *s = x->set;
+    if (phf_opt_check(pb, &s->opt) != PHF_OK) return named(res, st, "sc", -1);
+    if (st == PHF_E_BAD_ARG && s->max_evaluations > 0 &&
+        s->max_evaluations < (long)s->opt.populations * (long)s->opt.particles)
+        return named(res, st, "settings.max_evaluations", -1);
+    return named(res, st, "settings.optimizer", -1);
+}
+
 static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_fn fn,
                             phf_opt_fitness_above_fn fn_above, int dim,
                             const phf_real *guess, phf_plan_result *res)
@@ -629,7 +723,8 @@ static phf_status run_stage(phf_plan_workspace *ws, int stage, phf_opt_fitness_f
         out->evaluations = 1;
     } else {
         st = phf_opt_run(opt, pb, &x->set->opt, &ws->stage.opt, out);
-        if (st != PHF_OK && st != PHF_E_STOPPED) return st;   /* stopped: best so far is in out */
+        if (st != PHF_OK && st != PHF_E_STOPPED)   /* stopped: best so far is in out */
+            return optimizer_failed(x, pb, st, res);
     }
     /* The optimiser reports before each generation; report the end too,
      * through the same code (a stop asked there stops the plan). */
@@ -861,6 +956,63 @@ static const phf_waypoint *usable_warm_start(const phf_plan_scratch *x)
     return (x->n_warm > 0 && x->n_warm == x->n) ? x->warm : NULL;
 }
 
+/* ---- Why the start or the goal is blocked (PHF_E_BLOCKED) -------------------- */
+
+/* The graph's test of a straight leg a-b (a == b: a point;
+ * phf_screen_segment_free, margin 0), by the public functions it equals:
+ * 1 when a-b leaves the area or comes closer than rs to a rectangle, with
+ * the witness in *v (t along a-b). */
+static int leg_blocked(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real rs, phf_plan_violation *v)
+{
+    phf_curve_check cc;
+    if (phf_segment_in_area(map, a, b, PHF_R(0.0), &cc) == PHF_OK && cc.verdict == PHF_VERDICT_VIOLATED) {
+        v->which = PHF_CONSTRAINT_AREA;
+        v->obstacle = -1;
+        v->limit = PHF_R(0.0);
+    } else if (phf_segment_clearance(map, a, b, rs, &cc) == PHF_OK && cc.verdict == PHF_VERDICT_VIOLATED) {
+        v->which = PHF_CONSTRAINT_CLEARANCE;
+        v->obstacle = cc.rect;
+        v->limit = rs;
+    } else {
+        return 0;
+    }
+    v->t = cc.t;
+    v->value = cc.upper;
+    v->where = cc.t < PHF_R(1.0) ? phf_v2_add(a, phf_v2_scale(phf_v2_sub(b, a), cc.t)) : b;
+    return 1;
+}
+
+/* res->violation for PHF_E_BLOCKED (phf_plan.h): the graph's tests
+ * (phf_graph_build) in its order, on the same lead points. */
+static PLAN_NOINLINE phf_status explain_blocked(const phf_scenario *sc, phf_real kappa_max, phf_plan_result *res)
+{
+    const phf_threat_map *map = &sc->map;
+    phf_plan_violation *v = &res->violation;
+    phf_real rs = sc->formation.safety_radius, rho = PHF_R(1.0) / kappa_max, sn, cs;
+    phf_vec2 start = phf_v2(sc->start.x, sc->start.y), goal = phf_v2(sc->goal.x, sc->goal.y), lead_out, lead_in;
+    phf_sincos(sc->start.heading, &sn, &cs);
+    lead_out = phf_v2_add(start, phf_v2_scale(phf_v2(cs, sn), rho));
+    phf_sincos(sc->goal.heading, &sn, &cs);
+    lead_in = phf_v2_sub(goal, phf_v2_scale(phf_v2(cs, sn), rho));
+    v->segment = v->slot = -1;
+    v->decided = 1;
+    if (leg_blocked(map, start, start, rs, v)) {
+        v->lead = 0;
+    } else if (leg_blocked(map, goal, goal, rs, v)) {
+        v->lead = 1;
+    } else if (leg_blocked(map, start, lead_out, rs, v)) {
+        v->lead = 0;
+    } else if (leg_blocked(map, lead_in, goal, rs, v)) {
+        v->lead = 1;
+        v->t = PHF_R(1.0) - v->t;   /* from the goal */
+    } else {
+        v->which = PHF_CONSTRAINT_NONE;   /* not expected: the screen equals the public tests */
+        v->lead = -1;
+        v->decided = 0;
+    }
+    return named(res, PHF_E_BLOCKED, v->lead == 0 ? "start" : v->lead == 1 ? "goal" : "sc", -1);
+}
+
 static phf_status plan_stage1(phf_plan_workspace *ws, phf_plan_result *res)
 {
     phf_plan_scratch *x = &ws->scratch;
@@ -923,22 +1075,70 @@ static phf_status plan_stage2(phf_plan_workspace *ws, phf_plan_result *res)
     return PHF_OK;
 }
 
+/* The scenario's checks, each naming its input (phf_plan.h). */
+static PLAN_NOINLINE phf_status check_scenario(const phf_scenario *sc, phf_plan_result *res)
+{
+    static const char *const start_names[3] = { "start.x", "start.y", "start.heading" };
+    static const char *const goal_names[3] = { "goal.x", "goal.y", "goal.heading" };
+    const char *input;
+    int index;
+    phf_status st;
+    if ((st = phf_formation_validate_named(&sc->formation, &input, &index)) != PHF_OK)
+        return named(res, st, input, index);
+    if ((st = check_map(&sc->map, res)) != PHF_OK) return st;
+    if ((st = check_pose(&sc->start, start_names, res)) != PHF_OK) return st;
+    if ((st = check_pose(&sc->goal, goal_names, res)) != PHF_OK) return st;
+    /* Two distinct points to join: a goal at the start is refused. */
+    if (!(sc->goal.x < sc->start.x) && !(sc->goal.x > sc->start.x) && !(sc->goal.y < sc->start.y) &&
+        !(sc->goal.y > sc->start.y))
+        return named(res, PHF_E_DEGENERATE, "goal", -1);
+    return PHF_OK;
+}
+
+/* The graph's statuses (phf_plan.h): the start's or the goal's if blocked,
+ * else the map's. */
+static phf_status graph_failed(phf_plan_workspace *ws, phf_plan_result *res, phf_status st)
+{
+    if (st == PHF_E_BLOCKED) return explain_blocked(ws->scratch.sc, ws->scratch.kappa_max, res);
+    return named(res, st, "map", -1);
+}
+
+/* A status other than PHF_OK: the result cleared but for what the status
+ * explains (phf_plan.h): its input, and for PHF_E_BLOCKED the violation
+ * and kappa_max. */
+static PLAN_NOINLINE phf_status failed(phf_plan_result *res, phf_status st)
+{
+    const char *input = res->input;
+    int index = res->input_index;
+    phf_plan_violation v = res->violation;
+    phf_real k = res->kappa_max, k_exact = res->kappa_max_exact;
+    clear_result(res);
+    if (st == PHF_E_BLOCKED) {
+        res->violation = v;
+        res->kappa_max = k;
+        res->kappa_max_exact = k_exact;
+    }
+    return named(res, st, input ? input : "sc", index);   /* every failure names one (not expected: "sc") */
+}
+
 phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, phf_plan_workspace *ws,
                     phf_plan_result *res)
 {
     phf_plan_scratch *x;
     phf_kappa_detail kd;
     phf_status st;
-    if (!sc || !settings || !ws || !res) return PHF_E_NULL;
-    if ((st = check_settings(settings)) != PHF_OK) { memset(res, 0, sizeof *res); return st; }
+    if (!res) return PHF_E_NULL;
+    if (!sc || !settings || !ws) {
+        clear_result(res);
+        return named(res, PHF_E_NULL, !sc ? "sc" : !settings ? "settings" : "ws", -1);
+    }
+    if ((st = check_settings(settings, res)) != PHF_OK) return failed(res, st);
     /* The warm start may point into *res (the plan being replaced): copy it
      * before *res is cleared. */
     ws->n_warm = settings->warm_start ? settings->n_warm_start : 0;
     if (ws->n_warm > 0) memmove(ws->warm, settings->warm_start, (size_t)ws->n_warm * sizeof ws->warm[0]);
-    memset(res, 0, sizeof *res);
-    if ((st = phf_formation_validate(&sc->formation)) != PHF_OK) return st;
-    if ((st = phf_threat_map_validate(&sc->map)) != PHF_OK) return st;
-    if ((st = check_pose(&sc->start)) != PHF_OK || (st = check_pose(&sc->goal)) != PHF_OK) return st;
+    clear_result(res);
+    if ((st = check_scenario(sc, res)) != PHF_OK) return failed(res, st);
     memset(&ws->scratch, 0, sizeof ws->scratch);
     x = &ws->scratch;
     x->warm = ws->warm;
@@ -950,8 +1150,7 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
     x->np_seg = x->pieces > 1 ? (settings->samples_per_segment + x->pieces - 1) / x->pieces
                               : settings->samples_per_segment;
     if (x->np_seg < 2) x->np_seg = 2;
-    if (!chosen_optimizer(x)) return PHF_E_NOT_FOUND;
-    res->violation.segment = res->violation.slot = res->violation.obstacle = -1;
+    if (!chosen_optimizer(x)) return failed(res, named(res, PHF_E_NOT_FOUND, "settings.optimizer", -1));
     st = phf_formation_kappa_max(&sc->formation, &res->kappa_max, &kd);
     if (st == PHF_E_INFEASIBLE) {
         /* A valid formation that cannot fly at this speed: no path. */
@@ -966,17 +1165,18 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
                                                                 : sc->formation.uav[kd.slot].speed_min;
         return PHF_OK;
     }
-    if (st != PHF_OK) return st;
+    if (st != PHF_OK) return failed(res, named(res, st, "formation", -1));
     if (phf_formation_kappa_exact(&sc->formation, &res->kappa_max_exact, NULL) != PHF_OK)
         res->kappa_max_exact = res->kappa_max;
     x->kappa_max = res->kappa_max;
     phf_plan_sample_setup(x);
 
-    if ((st = plan_graph(ws, res)) != PHF_OK) return st;
-    if ((st = plan_stage1(ws, res)) != PHF_OK) return st;
-    if ((st = plan_stage2(ws, res)) != PHF_OK) return st;
+    if ((st = plan_graph(ws, res)) != PHF_OK) return failed(res, graph_failed(ws, res, st));
+    if ((st = plan_stage1(ws, res)) != PHF_OK) return failed(res, st);
+    if ((st = plan_stage2(ws, res)) != PHF_OK) return failed(res, st);
     res->evaluations = x->evals_before;
     res->stopped = x->stopped;
+    res->warm_start_used = usable_warm_start(x) != NULL;
     finish_result(ws, res);
     return PHF_OK;
 }

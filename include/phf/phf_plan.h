@@ -91,7 +91,13 @@ typedef struct phf_plan_settings {
     /* Fitness evaluations allowed for each stage (a deterministic budget:
      * the run stops at it, whatever the clock); 0: no budget, the
      * generations alone limit the run (MHPSGA's greedy steps try up to three
-     * candidates per particle and generation, skipping repeats). */
+     * candidates per particle and generation, skipping repeats).  >= 0, and
+     * the built-in optimisers need 0 or at least opt.populations x
+     * opt.particles (N_pop x M: each stage's whole initial population is
+     * evaluated; hpsga's single population holds as many particles):
+     * below that phf_plan returns PHF_E_BAD_ARG with input
+     * "settings.max_evaluations" (once the graph is built, from the first
+     * stage that runs).  The paper's 5 x 20 need at least 100. */
     long max_evaluations;
     /* The optimiser; NULL: the built-in "mhpsga". */
     const phf_optimizer *optimizer;
@@ -150,16 +156,43 @@ typedef struct phf_joint {
  * check (phf_verify_uav) that returns a status leaves all three of the
  * UAV's limits unproven and is reported as PHF_CONSTRAINT_SPEED_MAX, the
  * first it decides, with limit speed_max.  Either way the plan is not
- * feasible. */
+ * feasible.
+ *
+ * PHF_E_BLOCKED (no path): what blocks the start or the goal, checked in
+ * the graph's order (phf_graph.h, Part 3: the start, the goal, the start's
+ * lead leg, the goal's).  A lead leg is the straight line one turning
+ * radius 1/kappa_max long (result->kappa_max is set) from the start along
+ * its heading, or into the goal along its heading: a small kappa_max (a
+ * narrow speed band, a low turn_rate_max) makes it long.
+ *   lead      0: the start or its lead leg, 1: the goal or its (-1 for
+ *             every other status);
+ *   which     PHF_CONSTRAINT_CLEARANCE (a rectangle: its index in
+ *             `obstacle`) or PHF_CONSTRAINT_AREA (it leaves the area:
+ *             obstacle -1);
+ *   t         where on the lead leg, as a fraction of it from the pose: 0
+ *             the pose itself, 1 the far end (1/kappa_max km ahead of the
+ *             start, or behind the goal);
+ *   where     that point, km;
+ *   value     CLEARANCE: the signed distance from that point to the
+ *             rectangle, km (negative inside it: minus the depth; the
+ *             smallest along the leg); AREA: the area slack there, km
+ *             (negative: that far outside; the smallest along the leg, at
+ *             one of its ends);
+ *   limit     CLEARANCE: safety_radius, km; AREA: 0 (the centre path must
+ *             stay inside the area);
+ *   segment, slot -1; decided 1.
+ * (which = PHF_CONSTRAINT_NONE, lead -1 if the public distance functions
+ * find no such point where the graph's screen did: not expected.) */
 typedef struct phf_plan_violation {
     phf_constraint which;         /* PHF_CONSTRAINT_NONE when the plan is feasible */
     int segment;                  /* segment index, -1 if not about a segment */
     int slot;                     /* UAV slot, -1 if about the centre path */
     int obstacle;                 /* rectangle index for clearance, else -1 */
-    phf_real t;                   /* curve parameter on the segment */
+    phf_real t;                   /* curve parameter on the segment (PHF_E_BLOCKED: on the lead leg) */
     phf_vec2 where;               /* centre position there, km */
     phf_real value, limit;        /* the quantity and its limit (unit of the constraint) */
     int decided;                  /* 1: found broken at t; 0: not proven (see above) */
+    int lead;                     /* PHF_E_BLOCKED: 0 start, 1 goal; else -1 */
 } phf_plan_violation;
 
 typedef struct phf_plan_result {
@@ -189,6 +222,17 @@ typedef struct phf_plan_result {
      * turn rates step at that leg's two junctions and its waypoints); 0:
      * every UAV's exact turn rate is continuous along the whole path. */
     int rate_steps;
+    /* 1: settings.warm_start seeded this run (see phf_plan_settings); 0:
+     * none given, or it did not fit the new graph path and was not used. */
+    int warm_start_used;
+    /* Which input a status other than PHF_OK is about (phf_plan below
+     * lists the names): a static string, never NULL when phf_plan returns
+     * a status other than PHF_OK (with a result to write to); NULL with
+     * PHF_OK.  "[]" in it stands for the array element in input_index
+     * (-1 when there is none).  A pointer into the library's constants:
+     * compare the text (strcmp), not the address. */
+    const char *input;
+    int input_index;
 } phf_plan_result;
 
 /* Stage 1's threat screen (internal, part of the workspace; not an API).
@@ -288,7 +332,7 @@ typedef struct phf_plan_scratch {
  * RAM of a replanning firmware: sizeof(phf_plan_workspace) + 2 x
  * sizeof(phf_plan_result) (double-buffered: phf_plan clears its result on
  * entry) + sizeof(phf_scenario); at the default capacities on Cortex-M7
- * 234 504 + 2 x 27 120 + 3 768 = 292 512 B = 285.7 KiB (`make size` for
+ * 234 504 + 2 x 27 144 + 3 768 = 292 560 B = 285.7 KiB (`make size` for
  * other capacities).  Stack: phf_plan needs at most 3 968 B (static
  * call-graph bound at -O2 and -Os, target 4 KiB: `make footprint`,
  * doc/FOOTPRINT.md), plus the frames of the caller's callbacks (progress,
@@ -309,15 +353,68 @@ typedef struct phf_plan_workspace {
 PHF_API PHF_WARN_UNUSED phf_status phf_plan_settings_default(phf_plan_settings *s);
 
 /* Plans `sc` with `settings` into `result`, using `ws` as scratch.
- * *result is cleared on entry, whatever the status: keep the plan being
- * flown in another result (double-buffer, as examples/firmware_replan.c
- * does).  settings->warm_start may point into *result (it is copied into
- * the workspace first).
- * PHF_OK when a path was produced (check result->feasible);
- * PHF_E_BLOCKED when start or goal lies outside the area or too close to
- * an obstacle; PHF_E_UNREACHABLE when the graph has no path; argument
- * statuses as usual.  A formation that can fly no turn gives PHF_OK with
- * feasible = 0 and no segments. */
+ * *result is cleared on entry, whatever the status (if result is not
+ * NULL): keep the plan being flown in another result (double-buffer, as
+ * examples/firmware_replan.c does).  settings->warm_start may point into
+ * *result (it is copied into the workspace first).  A cleared result
+ * (every status but PHF_OK) has violation.segment, .slot, .obstacle, .lead
+ * and input_index -1 (none), everything else 0 or NULL but what the status
+ * explains (below).
+ * PHF_OK when a path was produced (check result->feasible); a formation
+ * that can fly no turn (its speed outside a UAV's band) gives PHF_OK with
+ * feasible = 0, the violation naming that UAV, and no segments.
+ * PHF_E_BLOCKED when the start or the goal lies outside the area or
+ * closer than safety_radius to a rectangle, or its lead leg does
+ * (result->violation says which, where and what: see phf_plan_violation;
+ * result->kappa_max is set); PHF_E_UNREACHABLE when the graph has no path;
+ * argument statuses as usual.  A goal at the start's position (x and y
+ * equal, whatever the headings) is PHF_E_DEGENERATE, input "goal": the
+ * planner joins two distinct points (a loop back to the start is two
+ * plans, out to a turning point and back).
+ *
+ * result->input names what a status is about: the field's path in phf_plan's
+ * arguments, scenario fields by their path in phf_scenario, settings after
+ * "settings.", "[]" for the element in result->input_index:
+ *   PHF_E_NULL          "sc", "settings", "ws", "settings.warm_start"
+ *                       (NULL with n_warm_start > 0);
+ *   settings            "settings.w_length", "settings.w_bending",
+ *                       "settings.w_radar" (finite; w_length > 0, the
+ *                       others >= 0), "settings.samples_per_segment" (2 ..
+ *                       10000), "settings.continuity" (a phf_continuity; G2
+ *                       in a build with PHF_WITH_G2 0 too),
+ *                       "settings.max_evaluations" (see phf_plan_settings),
+ *                       "settings.n_warm_start" (0 .. PHF_MAX_WAYPOINTS),
+ *                       "settings.warm_start[]" (a number not finite),
+ *                       "settings.opt.populations", ".particles",
+ *                       ".generations" (PHF_E_CAPACITY above their
+ *                       capacities), ".migration_interval",
+ *                       ".crossover_min", ".crossover_max",
+ *                       ".mutation_min", ".mutation_max" (phf_opt_check's
+ *                       rules, phf_optim.h), "settings.optimizer"
+ *                       (PHF_E_NOT_FOUND, or the optimiser refused the run
+ *                       for a reason of its own: its status);
+ *   the formation       "formation.n_slots", "formation.speed",
+ *                       "formation.safety_radius", "formation.slot[]"
+ *                       (not finite, outside safety_radius, or
+ *                       PHF_E_DEGENERATE: at the point of an earlier slot),
+ *                       "formation.uav[].speed_min", ".speed_max",
+ *                       ".turn_rate_max" (phf_formation_validate's rules),
+ *                       "formation" (another status of
+ *                       phf_formation_kappa_max: not expected);
+ *   the map             "map.area", "map.n_rects", "map.n_radars",
+ *                       "map.rect[]", "map.radar[]"
+ *                       (phf_threat_map_validate's rules); "map" for
+ *                       PHF_E_UNREACHABLE, PHF_E_CAPACITY of the graph
+ *                       (more candidate waypoints than
+ *                       PHF_MAX_GRAPH_VERTICES - 4, or a path of more than
+ *                       PHF_MAX_WAYPOINTS waypoints) and any other status
+ *                       of the graph but PHF_E_BLOCKED;
+ *   start and goal      "start.x", "start.y", "start.heading", "goal.x", ...
+ *                       (PHF_E_NONFINITE), "start" or "goal"
+ *                       (PHF_E_BLOCKED), "goal" (PHF_E_DEGENERATE, above);
+ *   "sc"                any other status the scenario's numbers cause
+ *                       inside the planner (e.g. an arithmetic overflow of
+ *                       coordinates near 1e300 km). */
 PHF_API PHF_WARN_UNUSED phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings,
                                             phf_plan_workspace *ws, phf_plan_result *result);
 

@@ -41,7 +41,7 @@ extern "C" {
 #define PHF_VERSION_PATCH 0
 #define PHF_VERSION_STRING "0.1.0"
 /* Bumped whenever a public struct layout or a function signature changes. */
-#define PHF_ABI_VERSION 4
+#define PHF_ABI_VERSION 5
 
 /* ---- Status ------------------------------------------------------------- */
 typedef enum phf_status {

@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 
 #: PHF_ABI_VERSION of the headers these mirrors were written from.
-ABI_VERSION = 4
+ABI_VERSION = 5
 
 # ---- Capacities (include/phf/phf_config.h defaults) -------------------------
 _DEFAULT_CAPACITIES = {
@@ -355,7 +355,7 @@ class Joint(ctypes.Structure):
 
 class PlanViolation(ctypes.Structure):
     _fields_ = [("which", c_int), ("segment", c_int), ("slot", c_int), ("obstacle", c_int), ("t", real),
-                ("where", Vec2), ("value", real), ("limit", real), ("decided", c_int)]
+                ("where", Vec2), ("value", real), ("limit", real), ("decided", c_int), ("lead", c_int)]
 
 
 class PlanResult(ctypes.Structure):
@@ -365,7 +365,8 @@ class PlanResult(ctypes.Structure):
                 ("waypoint", Waypoint * MAX_WAYPOINTS), ("n_segments", c_int), ("segment", Ph5 * MAX_SEGMENTS),
                 ("info", SegmentInfo * MAX_SEGMENTS), ("cost", PlanCost), ("joint", Joint * MAX_SEGMENTS),
                 ("n_conv", c_int * 2), ("conv", (real * MAX_GENERATIONS) * 2), ("evaluations", c_long),
-                ("rate_steps", c_int)]
+                ("rate_steps", c_int), ("warm_start_used", c_int), ("input", ctypes.c_char_p),
+                ("input_index", c_int)]
 
 
 # ---- phf_verify.h ------------------------------------------------------------------
