@@ -4,7 +4,9 @@ optimiser / budget / progress / warm start, infeasible and bad inputs; and
 the verifier itself shown to catch broken plans."""
 import copy
 import json
+import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -200,6 +202,71 @@ def test_infeasible_formation_and_blocked_start():
         bad = paper()
         bad["start"] = [1e9, 0, 0]
         phf.plan(bad)
+
+
+def _lead_blocked():
+    """Scenarios whose start's or goal's lead leg (one turning radius
+    1/kappa_max straight along the heading) is blocked."""
+    band = paper()                                  # kappa_max 0.0025 1/km: a 400 km lead leg
+    band["formation"]["uav"] = {"speed_min": 99.9, "speed_max": 100.1, "turn_rate_max": 0.1}
+    goal_side = paper()                             # heading west 1 km inside the east edge
+    goal_side["goal"] = [134.0, 13.0, math.pi]
+    ahead = paper()                                 # a small no-fly zone 1.5 km ahead of the start
+    x, y, h = ahead["start"]
+    cx, cy = x + 1.5 * math.cos(h), y + 1.5 * math.sin(h)
+    ahead["obstacles"].append({"type": "no_fly", "box": [cx - 0.2, cy - 0.2, cx + 0.2, cy + 0.2]})
+    return {"band": band, "goal_side": goal_side, "ahead": ahead}
+
+
+def test_blocked_says_which_lead_what_and_where(tmp_path):
+    cases = _lead_blocked()
+    p = phf.plan(cases["band"])
+    assert p["status"] == "infeasible" and p["segments"] == []
+    assert p["message"].startswith("no path: the start's lead leg (turn radius 400.2 km at kappa_max 0.002499 "
+                                   "1/km, set by UAV 1's speed_min; straight along the start heading) leaves the "
+                                   "area: it ends 253.1 km outside, at (388.065, -126.876)"), p["message"]
+    p = phf.plan(cases["goal_side"])
+    assert p["message"].startswith("no path: the goal's lead leg (turn radius 2.222 km at kappa_max 0.45 1/km, "
+                                   "set by UAV 1's speed_min; straight into the goal along its heading) leaves the "
+                                   "area: it ends 1.222 km outside, at (136.222, 13)"), p["message"]
+    p = phf.plan(cases["ahead"])
+    assert re.match(r"no path: the start's lead leg \(turn radius 2\.222 km at kappa_max 0\.45 1/km, .*\) enters "
+                    r"obstacles\[8\] \(no_fly\), 0\.\d+ km deep, near \(13\.\d+, 9\.\d+\) km$", p["message"]), \
+        p["message"]
+    if PHF_PLAN.exists():                           # the CLI says the same
+        for name, doc in cases.items():
+            scen, out = tmp_path / (name + ".json"), tmp_path / (name + ".plan.json")
+            scen.write_text(json.dumps(doc))
+            r = subprocess.run([str(PHF_PLAN), str(scen), "-o", str(out), "--quiet"], capture_output=True, text=True,
+                               timeout=120)
+            assert r.returncode == 1, r.stderr
+            assert json.loads(out.read_text()) == phf.plan(doc), name
+
+
+def test_refusals_name_the_input():
+    with pytest.raises(phf.BadArgError) as e:
+        phf.plan(paper(), budget=99)                # below the 5 x 20 initial population
+    assert e.value.input == "settings.max_evaluations" and e.value.input_index == -1
+    assert str(e.value) == ("phf_plan: settings.max_evaluations (budget): 99 is below populations x particles = "
+                            "5 x 20 = 100, the initial population each stage evaluates (PHF_E_BAD_ARG)")
+    assert phf.plan(paper(), budget=100)["evaluations"] <= 2 * 100     # the least budget plans
+    same = paper()
+    same["goal"] = [same["start"][0], same["start"][1], 1.0]
+    with pytest.raises(phf.DegenerateError) as e:
+        phf.plan(same)
+    assert e.value.input == "goal"
+    assert str(e.value) == ("phf_plan: goal: at the start's position (12, 10): a plan joins two distinct points "
+                            "(PHF_E_DEGENERATE)")
+
+
+def test_warm_start_used_is_reported(plan1):
+    assert plan1["warm_start_used"] is False
+    assert phf.plan(paper(), warm_start=plan1, budget=300)["warm_start_used"] is True
+    # One waypoint more than the path, none of them on its candidates' intervals: not used.
+    wps = [[w[0] + 7.0, w[1] - 3.0, w[2], w[3]] for w in plan1["waypoints"]]
+    p = phf.plan(paper(), warm_start=wps[:1] + wps, budget=300)
+    assert p["warm_start_used"] is False
+    assert p == phf.plan(paper(), budget=300)
 
 
 # ---- the verifier catches broken plans ---------------------------------------------

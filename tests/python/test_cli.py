@@ -670,6 +670,34 @@ def test_blocked_start_plans_infeasible_without_a_path(tmp_path):
     ET.parse(svg)                          # still a well-formed picture
 
 
+def test_blocked_lead_leg_says_which_and_why(tmp_path):
+    # A narrow speed band: kappa_max 0.0025 1/km, so a 400 km straight lead
+    # leg along the start heading, which leaves the area.
+    doc = paper(1)
+    doc["formation"]["uav"] = {"speed_min": 99.9, "speed_max": 100.1, "turn_rate_max": 0.1}
+    scen, plan = tmp_path / "s.json", tmp_path / "plan.json"
+    scen.write_text(json.dumps(doc))
+    p = run(scen, "-q", "-o", plan)
+    assert p.returncode == 1, p.stderr
+    out = json.loads(plan.read_text())
+    assert out["status"] == "infeasible" and out["segments"] == []
+    assert out["message"].startswith("no path: the start's lead leg (turn radius 400.2 km at kappa_max 0.002499 1/km")
+    assert "leaves the area" in out["message"] and "warm_start_used" not in out
+
+
+def test_refused_input_is_named(tmp_path):
+    # A goal at the start's position: refused, naming the goal.
+    doc = paper(1)
+    doc["goal"] = doc["start"][:2] + [0.5]
+    scen = tmp_path / "s.json"
+    scen.write_text(json.dumps(doc))
+    p = run(scen, "-q", "-o", tmp_path / "plan.json")
+    assert p.returncode == 2
+    assert p.stderr.strip().endswith("the planner rejected the scenario: goal: at the start's position (12, 10): "
+                                     "a plan joins two distinct points (PHF_E_DEGENERATE)"), p.stderr
+    assert not (tmp_path / "plan.json").exists()
+
+
 def test_svg_shows_the_scenario_and_the_plan(pose1):
     root = ET.parse(pose1["svg"]).getroot()
     ns = "{http://www.w3.org/2000/svg}"

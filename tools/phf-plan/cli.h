@@ -72,6 +72,21 @@ int cli_write_svg(FILE *f, const cli_output *o);
  * t = 0.43, near (45.2, 30.1) km" into buf. */
 void cli_violation_message(const phf_plan_result *r, char *buf, size_t cap);
 
+/* Why phf_plan returned PHF_E_BLOCKED, from r->violation (phf_plan.h):
+ * "start (32, 10) is inside obstacles[0] (obstacle)", or "no path: the
+ * start's lead leg (turn radius 400.2 km at kappa_max 0.002499 1/km, set
+ * by UAV 1's speed_max; straight along the start heading) leaves the area:
+ * ..."; kd: phf_formation_kappa_max's detail (what sets kappa_max), or
+ * NULL. */
+void cli_blocked_message(const phf_plan_result *r, const phf_scenario *sc, const phf_kappa_detail *kd,
+                         char *buf, size_t cap);
+
+/* Why phf_plan refused its arguments with status st, naming r->input:
+ * "goal: at the start's position (12, 10): a plan joins two distinct
+ * points (PHF_E_DEGENERATE)". */
+void cli_refusal_message(const phf_plan_result *r, phf_status st, const phf_scenario *sc,
+                         const phf_plan_settings *set, char *buf, size_t cap);
+
 /* Writes the string as a JSON string literal (quotes and escapes). */
 void cli_json_string(FILE *f, const char *s);
 

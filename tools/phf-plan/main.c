@@ -365,40 +365,6 @@ static void formation_message(const phf_formation *f, phf_status st, const phf_k
     }
 }
 
-/* Why phf_plan said PHF_E_BLOCKED: the first of start and goal that lies
- * closer than the safety radius to a rectangle or to the area's edge. */
-static void blocked_message(const phf_scenario *sc, char *buf, size_t cap)
-{
-    const phf_pose *pose[2];
-    const char *name[2] = {"start", "goal"};
-    phf_real r = sc->formation.safety_radius, d;
-    int k, i;
-    pose[0] = &sc->start;
-    pose[1] = &sc->goal;
-    for (k = 0; k < 2; k++) {
-        phf_vec2 p = phf_v2(pose[k]->x, pose[k]->y);
-        for (i = 0; i < sc->map.n_rects; i++)
-            if (phf_point_rect_distance(p, &sc->map.rect[i], &d) == PHF_OK && d < r) {
-                if (d > 0)
-                    snprintf(buf, cap, "%s (%.6g, %.6g) is %.4g km from obstacles[%d] (%s), closer than "
-                             "safety_radius %.4g km", name[k], (double)p.x, (double)p.y, (double)d, i,
-                             sc->map.rect[i].type == PHF_RECT_NO_FLY ? "no_fly" : "obstacle", (double)r);
-                else
-                    snprintf(buf, cap, "%s (%.6g, %.6g) is inside obstacles[%d] (%s)", name[k], (double)p.x,
-                             (double)p.y, i, sc->map.rect[i].type == PHF_RECT_NO_FLY ? "no_fly" : "obstacle");
-                return;
-            }
-        if (phf_point_area_slack(&sc->map, p, &d) == PHF_OK && d < r) {
-            snprintf(buf, cap, "%s (%.6g, %.6g) is %.4g km from the area's edge, closer than safety_radius %.4g km",
-                     name[k], (double)p.x, (double)p.y, (double)d, (double)r);
-            return;
-        }
-    }
-    snprintf(buf, cap, "no path: the straight lead leg of one turning radius along the start heading, "
-                       "or into the goal along its heading, comes closer than safety_radius %.4g km to an "
-                       "obstacle or leaves the area (PHF_E_BLOCKED)", (double)r);
-}
-
 static void summary(const cli_output *o, double seconds)
 {
     const phf_formation *f = &o->in->sc.formation;
@@ -559,13 +525,13 @@ int main(int argc, char **argv)
         if (st == PHF_E_INFEASIBLE && kst != PHF_OK)
             formation_message(&in->sc.formation, kst, &kd, message, sizeof message);
         else if (st == PHF_E_BLOCKED)
-            blocked_message(&in->sc, message, sizeof message);
+            cli_blocked_message(r, &in->sc, kst == PHF_OK ? &kd : NULL, message, sizeof message);
         else
             snprintf(message, sizeof message, "no path: %s (%s)", phf_status_str(st), phf_status_name(st));
         o.message = message;
     } else {
-        fprintf(stderr, "phf-plan: %s: the planner rejected the scenario: %s (%s)\n", opt.scenario,
-                phf_status_str(st), phf_status_name(st));
+        cli_refusal_message(r, st, &in->sc, &in->settings, message, sizeof message);
+        fprintf(stderr, "phf-plan: %s: the planner rejected the scenario: %s\n", opt.scenario, message);
         rc = CLI_EXIT_INPUT;
         goto done;
     }

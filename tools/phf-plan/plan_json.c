@@ -119,6 +119,89 @@ void cli_violation_message(const phf_plan_result *r, char *buf, size_t cap)
         snprintf(buf + n, cap - n, ", near (%.4g, %.4g) km", r->violation.where.x, r->violation.where.y);
 }
 
+/* result->input with its element: "formation.uav[2].speed_min". */
+static void input_name(const phf_plan_result *r, char *buf, size_t cap)
+{
+    const char *s = r->input ? r->input : "(an input)", *b = strstr(s, "[]");
+    if (b != NULL && r->input_index >= 0)
+        snprintf(buf, cap, "%.*s[%d]%s", (int)(b - s), s, r->input_index, b + 2);
+    else
+        snprintf(buf, cap, "%s", s);
+}
+
+void cli_refusal_message(const phf_plan_result *r, phf_status st, const phf_scenario *sc,
+                         const phf_plan_settings *set, char *buf, size_t cap)
+{
+    char name[128];
+    input_name(r, name, sizeof name);
+    if (st == PHF_E_DEGENERATE && r->input != NULL && strcmp(r->input, "goal") == 0)
+        snprintf(buf, cap, "%s: at the start's position (%.6g, %.6g): a plan joins two distinct points (%s)", name,
+                 (double)sc->goal.x, (double)sc->goal.y, phf_status_name(st));
+    else if (st == PHF_E_BAD_ARG && r->input != NULL && strcmp(r->input, "settings.max_evaluations") == 0
+             && set->max_evaluations > 0)
+        snprintf(buf, cap, "%s: %ld is below populations x particles = %d x %d = %ld, the initial population "
+                 "each stage evaluates (%s)", name, set->max_evaluations, set->opt.populations, set->opt.particles,
+                 (long)set->opt.populations * (long)set->opt.particles, phf_status_name(st));
+    else
+        snprintf(buf, cap, "%s: %s (%s)", name, phf_status_str(st), phf_status_name(st));
+}
+
+static const char *rect_kind(const phf_scenario *sc, int i)
+{
+    return sc->map.rect[i].type == PHF_RECT_NO_FLY ? "no_fly" : "obstacle";
+}
+
+void cli_blocked_message(const phf_plan_result *r, const phf_scenario *sc, const phf_kappa_detail *kd,
+                         char *buf, size_t cap)
+{
+    static const char *const limit_name[4] = {"limits", "turn_rate_max", "speed_min", "speed_max"};
+    const phf_plan_violation *v = &r->violation;
+    const char *name = v->lead == 1 ? "goal" : "start";
+    const phf_pose *pose = v->lead == 1 ? &sc->goal : &sc->start;
+    int area = v->which == PHF_CONSTRAINT_AREA, i = v->obstacle;
+    size_t n;
+    int k;
+    if (v->lead < 0 || (!area && (v->which != PHF_CONSTRAINT_CLEARANCE || i < 0 || i >= sc->map.n_rects))) {
+        snprintf(buf, cap, "no path: the start or the goal, or its straight lead leg, comes closer than "
+                 "safety_radius %.4g km to an obstacle or leaves the area (PHF_E_BLOCKED)",
+                 (double)sc->formation.safety_radius);
+        return;
+    }
+    if (!(v->t > 0.0)) {   /* the pose itself */
+        if (area)
+            snprintf(buf, cap, "%s (%.6g, %.6g) is outside the area, %.4g km beyond its edge", name, (double)pose->x,
+                     (double)pose->y, -(double)v->value);
+        else if (v->value > 0.0)
+            snprintf(buf, cap, "%s (%.6g, %.6g) is %.4g km from obstacles[%d] (%s), closer than safety_radius %.4g km",
+                     name, (double)pose->x, (double)pose->y, (double)v->value, i, rect_kind(sc, i),
+                     (double)v->limit);
+        else
+            snprintf(buf, cap, "%s (%.6g, %.6g) is inside obstacles[%d] (%s)", name, (double)pose->x,
+                     (double)pose->y, i, rect_kind(sc, i));
+        return;
+    }
+    k = snprintf(buf, cap, "no path: the %s's lead leg (turn radius %.4g km at kappa_max %.4g 1/km", name,
+                 1.0 / (double)r->kappa_max, (double)r->kappa_max);
+    n = k > 0 ? (size_t)k : 0;
+    if (n < cap && kd != NULL && kd->slot >= 0 && kd->limit >= 1 && kd->limit <= 3)
+        n += (size_t)snprintf(buf + n, cap - n, ", set by UAV %d's %s", kd->slot, limit_name[kd->limit]);
+    if (n < cap)
+        n += (size_t)snprintf(buf + n, cap - n, "; straight %s) ",
+                              v->lead == 1 ? "into the goal along its heading" : "along the start heading");
+    if (n >= cap)
+        return;
+    if (area)
+        snprintf(buf + n, cap - n, "leaves the area: it ends %.4g km outside, at (%.6g, %.6g)", -(double)v->value,
+                 (double)v->where.x, (double)v->where.y);
+    else if (v->value < 0.0)
+        snprintf(buf + n, cap - n, "enters obstacles[%d] (%s), %.4g km deep, near (%.6g, %.6g) km", i,
+                 rect_kind(sc, i), -(double)v->value, (double)v->where.x, (double)v->where.y);
+    else
+        snprintf(buf + n, cap - n, "comes within %.4g km of obstacles[%d] (%s), closer than safety_radius %.4g km, "
+                 "near (%.6g, %.6g) km", (double)v->value, i, rect_kind(sc, i), (double)v->limit,
+                 (double)v->where.x, (double)v->where.y);
+}
+
 /* ---- JSON output --------------------------------------------------------- */
 void cli_json_string(FILE *f, const char *s)
 {
@@ -353,6 +436,7 @@ int cli_write_plan(FILE *f, const cli_output *o)
     if (r != NULL) {
         key_num(f, "  ", "kappa_max_exact", r->kappa_max_exact, 1);
         fprintf(f, "  \"stopped\": %s,\n", r->stopped ? "true" : "false");
+        fprintf(f, "  \"warm_start_used\": %s,\n", r->warm_start_used ? "true" : "false");
     }
     write_uavs(f, o);
     fputs("\n}\n", f);

@@ -4,8 +4,9 @@ import ctypes
 import math
 
 from . import _lib as L
-from . import LIB, STATUS_CODES, _call, _need, error_for, read_scenario, status_name, status_str
+from . import LIB, STATUS_CODES, _call, _need, read_scenario, status_name, status_str
 from . import _registry, _registry_names, kappa_max
+from ._errors import ERROR_CLASSES, PhfError
 from ._scenario import ScenarioError, ScenarioSpec
 
 _byref = ctypes.byref
@@ -22,27 +23,63 @@ def _constraint_str(which):
     return LIB.fn("phf_constraint_str")(which).decode()
 
 
-def blocked_message(sc):
-    """Why phf_plan said PHF_E_BLOCKED (the CLI's wording): the first of start
-    and goal closer than the safety radius to a rectangle or the area's edge."""
-    r = sc.formation.safety_radius
-    d = L.real()
-    for name, pose in (("start", sc.start), ("goal", sc.goal)):
-        p = L.Vec2(pose.x, pose.y)
-        for i in range(sc.map.n_rects):
-            rect = sc.map.rect[i]
-            if LIB.fn("phf_point_rect_distance")(p, _byref(rect), _byref(d)) == 0 and d.value < r:
-                kind = "no_fly" if rect.type == 1 else "obstacle"
-                if d.value > 0:
-                    return ("%s (%.6g, %.6g) is %.4g km from obstacles[%d] (%s), closer than safety_radius %.4g km"
-                            % (name, p.x, p.y, d.value, i, kind, r))
-                return "%s (%.6g, %.6g) is inside obstacles[%d] (%s)" % (name, p.x, p.y, i, kind)
-        if LIB.fn("phf_point_area_slack")(_byref(sc.map), p, _byref(d)) == 0 and d.value < r:
-            return ("%s (%.6g, %.6g) is %.4g km from the area's edge, closer than safety_radius %.4g km"
-                    % (name, p.x, p.y, d.value, r))
-    return ("no path: the straight lead leg of one turning radius along the start heading, "
-            "or into the goal along its heading, comes closer than safety_radius %.4g km to an "
-            "obstacle or leaves the area (PHF_E_BLOCKED)" % r)
+def blocked_message(sc, r, detail=None):
+    """Why phf_plan said PHF_E_BLOCKED, from r.violation (the CLI's wording,
+    cli_blocked_message): the start or the goal itself, or its lead leg of
+    one turning radius 1/kappa_max; detail: kappa_max's detail dict (what
+    sets it), or None."""
+    v = r.violation
+    name, pose = ("goal", sc.goal) if v.lead == 1 else ("start", sc.start)
+    area, i = v.which == 6, v.obstacle
+    if v.lead < 0 or (not area and (v.which != 5 or not 0 <= i < sc.map.n_rects)):
+        return ("no path: the start or the goal, or its straight lead leg, comes closer than safety_radius %.4g km "
+                "to an obstacle or leaves the area (PHF_E_BLOCKED)" % sc.formation.safety_radius)
+    kind = ("no_fly" if sc.map.rect[i].type == 1 else "obstacle") if not area else ""
+    if not v.t > 0:                       # the pose itself
+        if area:
+            return "%s (%.6g, %.6g) is outside the area, %.4g km beyond its edge" % (name, pose.x, pose.y, -v.value)
+        if v.value > 0:
+            return ("%s (%.6g, %.6g) is %.4g km from obstacles[%d] (%s), closer than safety_radius %.4g km"
+                    % (name, pose.x, pose.y, v.value, i, kind, v.limit))
+        return "%s (%.6g, %.6g) is inside obstacles[%d] (%s)" % (name, pose.x, pose.y, i, kind)
+    msg = "no path: the %s's lead leg (turn radius %.4g km at kappa_max %.4g 1/km" % (name, 1.0 / r.kappa_max,
+                                                                                      r.kappa_max)
+    limits = {"turn_rate": "turn_rate_max", "speed_min": "speed_min", "speed_max": "speed_max"}
+    if detail is not None and detail["slot"] >= 0 and detail["limit"] in limits:
+        msg += ", set by UAV %d's %s" % (detail["slot"], limits[detail["limit"]])
+    msg += "; straight %s) " % ("into the goal along its heading" if v.lead == 1 else "along the start heading")
+    if area:
+        return msg + "leaves the area: it ends %.4g km outside, at (%.6g, %.6g)" % (-v.value, v.where.x, v.where.y)
+    if v.value < 0:
+        return msg + "enters obstacles[%d] (%s), %.4g km deep, near (%.6g, %.6g) km" % (i, kind, -v.value, v.where.x,
+                                                                                       v.where.y)
+    return msg + ("comes within %.4g km of obstacles[%d] (%s), closer than safety_radius %.4g km, near (%.6g, %.6g) km"
+                  % (v.value, i, kind, v.limit, v.where.x, v.where.y))
+
+
+def input_name(r):
+    """r.input with its element: "formation.uav[2].speed_min" (phf_plan.h)."""
+    s = r.input.decode() if r.input else "(an input)"
+    return s.replace("[]", "[%d]" % r.input_index, 1) if "[]" in s and r.input_index >= 0 else s
+
+
+def refusal_error(st, r, sc, s):
+    """The PhfError for phf_plan's refusal of its arguments, naming the input
+    (the CLI's wording, cli_refusal_message): its .input is the name, its
+    .input_index the element (-1: none)."""
+    name, raw = input_name(r), (r.input.decode() if r.input else None)
+    if st == STATUS_CODES["PHF_E_DEGENERATE"] and raw == "goal":
+        why = "%s: at the start's position (%.6g, %.6g): a plan joins two distinct points" % (name, sc.goal.x,
+                                                                                            sc.goal.y)
+    elif st == STATUS_CODES["PHF_E_BAD_ARG"] and raw == "settings.max_evaluations" and s.max_evaluations > 0:
+        why = ("%s (budget): %d is below populations x particles = %d x %d = %d, the initial population each "
+               "stage evaluates" % (name, s.max_evaluations, s.opt.populations, s.opt.particles,
+                                    s.opt.populations * s.opt.particles))
+    else:
+        why = "%s: %s" % (name, status_str(st))
+    err = ERROR_CLASSES.get(st, PhfError)(st, status_name(st), why, "phf_plan")
+    err.input, err.input_index = raw, r.input_index
+    return err
 
 
 def violation_message(r):
@@ -189,10 +226,10 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
         raise failure[0]
     f = sc.formation
     try:
-        kmax = kappa_max(f)
+        kmax, kdetail = kappa_max(f, detail=True)
         kerr = None
     except Exception as exc:  # PhfError: the formation cannot fly
-        kmax, kerr = 0.0, exc
+        kmax, kdetail, kerr = 0.0, None, exc
     if st == 0:
         res, feasible = r, bool(r.feasible)
         kmax = r.kappa_max
@@ -205,11 +242,11 @@ def plan(scenario, seed=None, optimizer=None, budget=None, dt=1.0, progress=None
         if st == STATUS_CODES["PHF_E_INFEASIBLE"] and kerr is not None:
             message = _formation_message(f, kerr)
         elif st == STATUS_CODES["PHF_E_BLOCKED"]:
-            message = blocked_message(sc)
+            message = blocked_message(sc, r, kdetail)
         else:
             message = "no path: %s (%s)" % (status_str(st), status_name(st))
     else:
-        raise error_for(st, "phf_plan")
+        raise refusal_error(st, r, sc, s)
     return _plan_dict(spec, s, res, feasible, message, kmax, used_name, dt)
 
 
@@ -271,6 +308,7 @@ def _plan_dict(spec, s, r, feasible, message, kmax, optimizer, dt):
     if r is not None:
         out["kappa_max_exact"] = _num(r.kappa_max_exact)
         out["stopped"] = bool(r.stopped)
+        out["warm_start_used"] = bool(r.warm_start_used)
     uavs = []
     for i in range(f.n_slots):
         samples = _samples(r, f, i, dt) if (r is not None and n_wp >= 2) else []
