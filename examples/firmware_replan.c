@@ -66,6 +66,7 @@ static void report(const char *what, phf_status st, const phf_plan_result *r)
         say_long(metres(r->cost.length)); fw_puts(" m, fitness x1e6 ");
         say_long((long)(r->cost.fitness * PHF_R(1e6))); fw_puts(", ");
         say_long(r->evaluations); fw_puts(" evaluations");
+        if (r->warm_start_used) fw_puts(", warm-started");
     }
     fw_puts("\n");
 }
@@ -95,8 +96,9 @@ static phf_status pose_along(const phf_plan_result *r, phf_real along, phf_pose 
 
 /* Replans from `now` (on segment `seg` of the plan being flown) to the same
  * goal into *next: the warm start is the current pose followed by the
- * waypoints still ahead; the planner uses it when the new graph path has as
- * many waypoints, and plans from scratch otherwise. */
+ * waypoints still ahead; the planner fits it to the new graph path (a
+ * waypoint the new path leaves out is dropped) and plans from scratch only
+ * where it does not fit (next->warm_start_used says which; phf_plan.h). */
 static phf_status replan(const phf_plan_result *flying, const phf_pose *now, int seg,
                          phf_plan_result *next)
 {

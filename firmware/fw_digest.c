@@ -423,6 +423,7 @@ static void digest_plan(const char *p, phf_status s, const phf_plan_result *r)
     fw_puts(tag); fw_put_dec(".feasible", r->feasible);
     fw_puts(tag); fw_put_dec(".violation", (long)r->violation.which);
     fw_puts(tag); fw_put_dec(".evaluations", r->evaluations);
+    fw_puts(tag); fw_put_dec(".warm_start_used", r->warm_start_used);
     fw_puts(tag); fw_put_hex(".kappa_max", fw_bits(r->kappa_max));
     fw_puts(tag); fw_put_hex(".fitness", fw_bits(r->cost.fitness));
     fw_puts(tag); fw_put_hex(".length", fw_bits(r->cost.length));

@@ -73,8 +73,8 @@
 #include "phf_internal_ph.h"
 #include "phf_internal_screen.h"
 
-/* Keeps the frames of the failure diagnoses out of phf_plan's own, which
- * is on the deepest call path (the stack budget). */
+/* Keeps the frames of the failure diagnoses and the warm-start fit out of
+ * phf_plan's own, which is on the deepest call path (the stack budget). */
 #if defined(__GNUC__) || defined(__clang__)
 #define PLAN_NOINLINE __attribute__((noinline))
 #else
@@ -950,7 +950,56 @@ static phf_status plan_graph(phf_plan_workspace *ws, phf_plan_result *res)
     return PHF_OK;
 }
 
-/* The warm start, if it fits this path: same number of waypoints. */
+/* Is q on waypoint i's sliding interval, within a relative 1e-9 (of the
+ * largest coordinate, at least 1 km)? */
+static int on_interval(const phf_plan_scratch *x, int i, phf_vec2 q)
+{
+    phf_vec2 a = x->a[i], ab = phf_v2_sub(x->b[i], x->a[i]), d = phf_v2_sub(q, a);
+    phf_real len2 = phf_v2_dot(ab, ab);
+    phf_real lam = len2 > PHF_R(0.0) ? phf_clamp(phf_v2_dot(d, ab) / len2, PHF_R(0.0), PHF_R(1.0)) : PHF_R(0.0);
+    phf_real scale = phf_max(PHF_R(1.0), phf_max(phf_v2_norm(a), phf_v2_norm(x->b[i])));
+    return phf_v2_norm(phf_v2_sub(d, phf_v2_scale(ab, lam))) <= PHF_R(1e-9) * scale;
+}
+
+/* The warm start's interior entry that seeds the path's interior waypoint
+ * i: the first at or after j on i's interval (an interior entry, j <
+ * m - 1), or -1. */
+static int warm_match(const phf_plan_scratch *x, const phf_waypoint *w, int m, int i, int j)
+{
+    for (; j + 1 < m; ++j)
+        if (on_interval(x, i, phf_v2(w[j].x, w[j].y))) return j;
+    return -1;
+}
+
+/* Fits the workspace's copy of the warm start to the graph path
+ * (phf_plan_settings.warm_start): its interior entries that lie, in order,
+ * on the path's interior waypoints' intervals (greedy, first match: if
+ * any order-keeping match exists, this finds one), moved down in place
+ * (every entry to an index <= its own), the last entry after them; or, as
+ * given, when it has the path's count; or not at all (x->n_warm = 0). */
+static PLAN_NOINLINE void fit_warm_start(phf_plan_workspace *ws)
+{
+    phf_plan_scratch *x = &ws->scratch;
+    phf_waypoint *w = ws->warm;
+    int m = ws->n_warm, n = x->n, i, j = 1;
+    x->warm = w;
+    x->n_warm = 0;
+    if (m < 2) return;
+    for (i = 1; i + 1 < n && j >= 0; ++i)
+        if ((j = warm_match(x, w, m, i, j)) >= 0) ++j;
+    if (j < 0) {   /* some waypoint has no entry: only the same count fits */
+        if (m == n) x->n_warm = n;
+        return;
+    }
+    for (i = 1, j = 1; i + 1 < n; ++i) {
+        j = warm_match(x, w, m, i, j);
+        w[i] = w[j++];
+    }
+    w[n - 1] = w[m - 1];
+    x->n_warm = n;
+}
+
+/* The warm start, if it fits this path (fit_warm_start). */
 static const phf_waypoint *usable_warm_start(const phf_plan_scratch *x)
 {
     return (x->n_warm > 0 && x->n_warm == x->n) ? x->warm : NULL;
@@ -1172,6 +1221,7 @@ phf_status phf_plan(const phf_scenario *sc, const phf_plan_settings *settings, p
     phf_plan_sample_setup(x);
 
     if ((st = plan_graph(ws, res)) != PHF_OK) return failed(res, graph_failed(ws, res, st));
+    fit_warm_start(ws);
     if ((st = plan_stage1(ws, res)) != PHF_OK) return failed(res, st);
     if ((st = plan_stage2(ws, res)) != PHF_OK) return failed(res, st);
     res->evaluations = x->evals_before;

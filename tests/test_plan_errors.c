@@ -1,14 +1,15 @@
 /* test_plan_errors.c -- what phf_plan says when it cannot plan: the input
  * every argument check names (result->input), the cleared result, what
  * blocks a start or a goal (result->violation, checked against the test's
- * own distances) and a goal at the start. */
+ * own distances), a goal at the start, and the warm start fitted to a
+ * replan's shorter graph path (result->warm_start_used). */
 #include "check_util.h"
 #include <stdio.h>
 #include <string.h>
 #include "paper_scenarios.h"
 
 static phf_plan_workspace ws;
-static phf_plan_result res, expect;
+static phf_plan_result res, res2, expect;
 
 /* ---- Every argument check names its input ----------------------------------- */
 
@@ -435,6 +436,97 @@ START_TEST(blocked_by_the_area_with_a_small_kappa_max)
 }
 END_TEST
 
+/* ---- The warm start fitted to a replan ---------------------------------------- */
+
+/* Replans from 8 poses along the pose-1 plan, warm-started as
+ * examples/firmware_replan.c does (the pose, then the waypoints ahead):
+ * every one uses its warm start, also where the new graph path is shorter
+ * (it leaves out a waypoint, or has none inside), and gives the same bits
+ * as the warm start with those waypoints dropped by hand. */
+START_TEST(warm_start_fits_a_shorter_replan)
+{
+    phf_scenario sc, sc2;
+    phf_plan_settings set, set2;
+    phf_waypoint warm[PHF_MAX_WAYPOINTS], hand[PHF_MAX_WAYPOINTS];
+    double total = 0.0;
+    int k, shorter = 0;
+    paper_pose_0(&sc, &set);
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_eq(res.warm_start_used, 0);
+    for (k = 0; k < res.n_segments; ++k) total += res.segment[k].length;
+    for (k = 1; k <= 8; ++k) {
+        double a = total * k / 9.0;
+        phf_ph5_point pt;
+        int seg = 0, i, j, n = 0, h = 0;
+        while (seg + 1 < res.n_segments && a > res.segment[seg].length) a -= res.segment[seg++].length;
+        ck_assert_ok(phf_ph5_eval_at_length(&res.segment[seg], a, &pt));
+        warm[n].x = pt.pos.x; warm[n].y = pt.pos.y; warm[n].heading = pt.heading;
+        warm[n].m = res.waypoint[seg].m; warm[n++].kappa = 0.0;
+        for (i = seg + 1; i < res.n_waypoints; ++i) warm[n++] = res.waypoint[i];
+        sc2 = sc;
+        sc2.start.x = pt.pos.x; sc2.start.y = pt.pos.y; sc2.start.heading = pt.heading;
+        set2 = set;
+        set2.warm_start = warm; set2.n_warm_start = n;
+        set2.max_evaluations = 300;
+        ck_assert_ok(phf_plan(&sc2, &set2, &ws, &res2));
+        ck_assert_msg(res2.warm_start_used, "replan %d: warm start not used", k);
+        if (res2.n_waypoints == n) continue;
+        ++shorter;
+        /* By hand: the old plan's waypoints on the candidates (the same
+         * graph vertices, bit for bit) that the new path goes through.
+         * Interior waypoint i of a plan is its graph_path[i + 1] (after the
+         * start's lead point) before stage 1 slid it. */
+        hand[h++] = warm[0];
+        for (i = 1; i + 1 < res2.n_waypoints; ++i) {
+            phf_vec2 g = res2.graph_path[i + 1];
+            for (j = seg + 1; j + 1 < res.n_waypoints; ++j)
+                if (memcmp(&res.graph_path[j + 1], &g, sizeof g) == 0) break;
+            ck_assert_msg(j + 1 < res.n_waypoints, "replan %d: a new candidate", k);
+            hand[h++] = res.waypoint[j];
+        }
+        hand[h++] = warm[n - 1];
+        ck_assert_int_eq(h, res2.n_waypoints);
+        set2.warm_start = hand; set2.n_warm_start = h;
+        {
+            static phf_plan_result res3;
+            ck_assert_ok(phf_plan(&sc2, &set2, &ws, &res3));
+            ck_assert_msg(memcmp(&res3, &res2, sizeof res3) == 0, "replan %d: not the hand-fitted warm start's bits", k);
+        }
+    }
+    ck_assert_int_ge(shorter, 2);   /* on this tree: 5 -> 4 waypoints once, 4 -> 2 twice, 3 -> 2 once */
+}
+END_TEST
+
+/* A warm start that fits nowhere is not used: other points, another count. */
+START_TEST(warm_start_that_does_not_fit_is_not_used)
+{
+    phf_scenario sc;
+    phf_plan_settings set;
+    phf_waypoint warm[PHF_MAX_WAYPOINTS];
+    int i, n;
+    paper_pose_0(&sc, &set);
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    n = res.n_waypoints;
+    memcpy(warm, res.waypoint, (size_t)n * sizeof warm[0]);
+    set.max_evaluations = 300;
+    set.warm_start = warm;
+    set.n_warm_start = n;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res2));
+    ck_assert_int_eq(res2.warm_start_used, 1);     /* its own plan's waypoints */
+    for (i = 1; i + 1 < n; ++i) { warm[i].x += 3.0; warm[i].y -= 2.0; }
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res2));
+    ck_assert_int_eq(res2.warm_start_used, 1);     /* off the intervals, same count: waypoint by waypoint */
+    warm[n] = warm[n - 1];                         /* one more, and none on the intervals */
+    set.n_warm_start = n + 1;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res2));
+    ck_assert_int_eq(res2.warm_start_used, 0);
+    set.warm_start = NULL; set.n_warm_start = 0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_eq(res.warm_start_used, 0);
+    ck_assert(memcmp(&res, &res2, sizeof res) == 0);   /* unused: the plan without one */
+}
+END_TEST
+
 static Suite *make_suite(void)
 {
     Suite *s = suite_create("plan_errors");
@@ -451,6 +543,8 @@ static Suite *make_suite(void)
     tcase_add_test(tc, blocked_at_the_start_and_the_goal_themselves);
     tcase_add_test(tc, blocked_by_a_rectangle_on_a_lead_leg);
     tcase_add_test(tc, blocked_by_the_area_with_a_small_kappa_max);
+    tcase_add_test(tc, warm_start_fits_a_shorter_replan);
+    tcase_add_test(tc, warm_start_that_does_not_fit_is_not_used);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -104,8 +104,19 @@ typedef struct phf_plan_settings {
     /* Optional: called after every generation of either stage. */
     phf_plan_progress_fn progress;
     void *progress_data;
-    /* Optional warm start: a previous plan's waypoints (start first, goal
-     * last).  Used when its interior matches the new graph path in count. */
+    /* Optional warm start: a previous plan's waypoints (two or more, start
+     * first, goal last), e.g. the current pose followed by the waypoints still ahead
+     * (examples/firmware_replan.c); every number finite.  Fitted to the
+     * new graph path: when each interior waypoint of the new path finds,
+     * in order, a warm-start interior waypoint on its sliding interval
+     * (within a relative 1e-9: the same candidate, the map unchanged),
+     * those seed it, and the warm start's other interior waypoints
+     * (passed, or left out by the new path) are dropped; otherwise, when
+     * the warm start has as many waypoints as the new path, waypoint k
+     * seeds waypoint k; otherwise it is not used.  The first and last
+     * entries seed the start's and the goal's moduli (their positions and
+     * headings are the scenario's).  result->warm_start_used says whether
+     * it was used. */
     const struct phf_waypoint *warm_start;
     int n_warm_start;
     /* 0 (default): each stage's initial population holds one heuristic
