@@ -344,7 +344,7 @@ typedef struct phf_plan_scratch {
  * sizeof(phf_plan_result) (double-buffered: phf_plan clears its result on
  * entry) + sizeof(phf_scenario); at the default capacities on Cortex-M7
  * 234 504 + 2 x 27 144 + 3 768 = 292 560 B = 285.7 KiB (`make size` for
- * other capacities).  Stack: phf_plan needs at most 3 968 B (static
+ * other capacities).  Stack: phf_plan needs at most 3 960 B (static
  * call-graph bound at -O2 and -Os, target 4 KiB: `make footprint`,
  * doc/FOOTPRINT.md), plus the frames of the caller's callbacks (progress,
  * optimiser plugins). */
