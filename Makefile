@@ -203,7 +203,7 @@ $(BUILD)/tests/tools/%: tests/tools/%.c $(STATIC) $(BUILD)/gen/paper_scenarios.h
 
 test-python: lib $(TOOL_BINS)
 	@if [ -d tests/python ] && ls tests/python/test_*.py >/dev/null 2>&1; then \
-	  PHF_LIBRARY=$(abspath $(BUILD))/lib/libphf.so PHF_TEST_TOOLS=$(abspath $(BUILD))/tests/tools \
+	  PHF_LIBRARY=$(abspath $(BUILD))/lib/libphf.so PHF_TEST_TOOLS=$(abspath $(BUILD))/tests/tools PHF_BIN_DIR=$(abspath $(BUILD))/bin \
 	  PYTHONPATH=$(CURDIR)/bindings/python \
 	  $(PYTHON) -m pytest -q tests/python; \
 	else echo "no Python tests yet"; fi

@@ -244,11 +244,11 @@ def test_blocked_says_which_lead_what_and_where(tmp_path):
 
 
 def test_refusals_name_the_input():
-    with pytest.raises(phf.BadArgError) as e:
+    # the bindings refuse a budget below one initial population before the core
+    # does (the core names settings.max_evaluations: tests/test_plan_errors.c)
+    with pytest.raises(ValueError) as e:
         phf.plan(paper(), budget=99)                # below the 5 x 20 initial population
-    assert e.value.input == "settings.max_evaluations" and e.value.input_index == -1
-    assert str(e.value) == ("phf_plan: settings.max_evaluations (budget): 99 is below populations x particles = "
-                            "5 x 20 = 100, the initial population each stage evaluates (PHF_E_BAD_ARG)")
+    assert str(e.value).startswith("budget: must be at least populations x particles = 5 x 20 = 100")
     assert phf.plan(paper(), budget=100)["evaluations"] <= 2 * 100     # the least budget plans
     same = paper()
     same["goal"] = [same["start"][0], same["start"][1], 1.0]
@@ -264,7 +264,8 @@ def test_warm_start_used_is_reported(plan1):
     assert phf.plan(paper(), warm_start=plan1, budget=300)["warm_start_used"] is True
     # One waypoint more than the path, none of them on its candidates' intervals: not used.
     wps = [[w[0] + 7.0, w[1] - 3.0, w[2], w[3]] for w in plan1["waypoints"]]
-    p = phf.plan(paper(), warm_start=wps[:1] + wps, budget=300)
+    with pytest.warns(RuntimeWarning, match="none of which fits"):
+        p = phf.plan(paper(), warm_start=wps[:1] + wps, budget=300)
     assert p["warm_start_used"] is False
     assert p == phf.plan(paper(), budget=300)
 

@@ -1,4 +1,5 @@
 """examples/plots.py runs headless (Agg) and writes every figure as a PNG."""
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -23,7 +24,7 @@ def test_plots_written(tmp_path):
     assert "paper-pose1: ok" in r.stdout
 
 
-PHF_PLAN = REPO / "build" / "bin" / "phf-plan"
+PHF_PLAN = Path(os.environ.get("PHF_BIN_DIR") or REPO / "build" / "bin") / "phf-plan"
 SCENARIO = REPO / "examples" / "scenarios" / "paper-pose1.json"
 
 
