@@ -41,7 +41,8 @@ static int w_is_valid(const phf_vec2 w[3])
 /* ---- The polynomials, each with an a-priori bound on its rounding --------
  *
  * Every polynomial the questions use is computed from the exact doubles w
- * (u = Re w, v = Im w, degree 2) by phf_bpoly_mul, phf_bpoly_lincomb and
+ * (u = Re w, v = Im w, degree 2; below, N is the polynomial the code
+ * builds, 2 (u v' - v u'), which is phf_verify.h's 2N) by phf_bpoly_mul, phf_bpoly_lincomb and
  * phf_bpoly_deriv, with scalars that are exact (+-1, +-2, slot.x, -slot.y,
  * -2 slot.x, 0).  Each builder runs twice: in VALUE mode on w, and in ABS
  * mode with the same operations on |u|, |v|, |scalars| and the derivative

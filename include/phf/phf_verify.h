@@ -5,14 +5,14 @@
  * For a PH curve with hodograph r'(t) = w(t)^2 (w a complex quadratic in
  * Bernstein form, coefficients w[0..2], sqrt(km)), write
  *     sigma(t) = |w|^2                     parametric speed, km, degree 4
- *     N(t)     = 2 Im(conj(w) w')          km, degree 3 (really 2)
- *     kappa    = N / sigma^2               curvature, 1/km
- *     D(t)     = (sigma^2 - N y)^2 + (N x)^2
+ *     N(t)     = Im(conj(w) w')            km, degree 2 (phf_ph.h's N, Farouki's)
+ *     kappa    = 2N / sigma^2              curvature, 1/km
+ *     D(t)     = (sigma^2 - 2N y)^2 + (2N x)^2
  * For the UAV in slot (x, y) (km, formation frame: x forward, y left) with
  * the centre at constant speed V_f (m/s), Q = D / sigma^4 and
  *     speed     = V_f sqrt(Q)                                      m/s
  *     turn rate = V_f/1000 (kappa + x kappa'/Q)
- *               = V_f/1000 (N/sigma^2 + x (N' sigma - 2 N sigma') / D)   rad/s
+ *               = V_f/1000 (2N/sigma^2 + x (2N' sigma - 4N sigma') / D)   rad/s
  * (kappa' = dkappa/ds; the paper's approximation drops the second term).
  * Each limit therefore is "a polynomial of degree <= 24 is <= 0 on [0, 1]",
  * which phf_bpoly_max decides with certified bounds -- no sampling.
@@ -83,21 +83,22 @@ typedef struct phf_check {
 PHF_API size_t phf_sizeof_check(void);
 
 /* |kappa(t)| <= kappa_max (1/km) for every t in [0, 1]. */
-PHF_API phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max,
-                                        phf_check *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max,
+                                                        phf_check *out);
 
 /* The UAV in slot (x, y) km keeps speed_min <= speed <= speed_max (m/s) and
  * |turn rate| <= turn_rate_max (rad/s) along the whole segment when the
  * centre flies it at speed v_f (m/s). */
-PHF_API phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
-                                  phf_real speed_min, phf_real speed_max, phf_real turn_rate_max,
-                                  phf_check *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
+                                                  phf_real speed_min, phf_real speed_max,
+                                                  phf_real turn_rate_max, phf_check *out);
 
 /* The same quantities evaluated at one parameter t, from the same formulas
  * (for reports and tests): curvature 1/km, the UAV's speed m/s and turn
  * rate rad/s.  Any output pointer may be NULL. */
-PHF_API phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real t,
-                                   phf_real *kappa, phf_real *speed, phf_real *turn_rate) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
+                                                   phf_real t, phf_real *kappa, phf_real *speed,
+                                                   phf_real *turn_rate);
 
 /* Certified extremes of one UAV's speed and |turn rate| over a segment
  * (phf_verify_uav_extrema).  Each quantity is enclosed by an attained
@@ -134,8 +135,9 @@ typedef struct phf_uav_extrema {
  * hold as stated (an upper end no proof reached is 1e300, speed_lo_cert
  * 0: near an interior slow point of sigma, where the rounding bound
  * exceeds the quantities, that is the honest answer). */
-PHF_API phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
-                                          phf_real rel_tol, phf_uav_extrema *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot,
+                                                          phf_real v_f, phf_real rel_tol,
+                                                          phf_uav_extrema *out);
 
 /* sizeof(phf_uav_extrema), for bindings that mirror it. */
 PHF_API size_t phf_sizeof_uav_extrema(void);
