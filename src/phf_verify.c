@@ -352,6 +352,7 @@ phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf
     if (!w) return PHF_E_NULL;
     if (!w_is_valid(w) || !phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(t))
         return PHF_E_NONFINITE;
+    if (!(t >= PHF_R(0.0) && t <= PHF_R(1.0)) || !(v_f > PHF_R(0.0))) return PHF_E_BAD_ARG;
     return eval_at(w, slot, v_f, t, kappa, speed, turn_rate);
 }
 

@@ -199,6 +199,17 @@ START_TEST(bad_inputs)
     w[1].y = NAN;
     ck_assert_status(phf_verify_curvature(w, 1.0, &ck), PHF_E_NONFINITE);
     w[1].y = 0.0;
+    /* phf_verify_eval checks its arguments like phf_ph5_eval */
+    ck_assert_ok(phf_verify_eval(w, slot, 100.0, 0.0, &k, NULL, NULL));
+    ck_assert_ok(phf_verify_eval(w, slot, 100.0, 1.0, &k, NULL, NULL));
+    ck_assert_status(phf_verify_eval(w, slot, 100.0, -1e-300, &k, NULL, NULL), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_eval(w, slot, 100.0, 1.0 + 0x1p-52, &k, NULL, NULL), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_eval(w, slot, 0.0, 0.5, &k, NULL, NULL), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_eval(w, slot, -100.0, 0.5, &k, NULL, NULL), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_eval(w, slot, 100.0, NAN, &k, NULL, NULL), PHF_E_NONFINITE);
+    ck_assert_status(phf_verify_eval(w, slot, INFINITY, 0.5, &k, NULL, NULL), PHF_E_NONFINITE);
+    ck_assert_status(phf_verify_eval(w, phf_v2(NAN, 0.0), 100.0, 0.5, &k, NULL, NULL), PHF_E_NONFINITE);
+    ck_assert_status(phf_verify_eval(NULL, slot, 100.0, 0.5, &k, NULL, NULL), PHF_E_NULL);
     w[0].x = w[1].x = w[2].x = 0.0;   /* zero hodograph */
     ck_assert_status(phf_verify_eval(w, slot, 100.0, 0.5, &k, NULL, NULL), PHF_E_DEGENERATE);
     ck_assert_str_eq(phf_constraint_str(PHF_CONSTRAINT_TURN_RATE), "turn rate");

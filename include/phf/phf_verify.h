@@ -93,9 +93,12 @@ PHF_API PHF_WARN_UNUSED phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 
                                                   phf_real speed_min, phf_real speed_max,
                                                   phf_real turn_rate_max, phf_check *out);
 
-/* The same quantities evaluated at one parameter t, from the same formulas
- * (for reports and tests): curvature 1/km, the UAV's speed m/s and turn
- * rate rad/s.  Any output pointer may be NULL. */
+/* The same quantities evaluated at one parameter t in [0, 1], from the
+ * same formulas (for reports and tests): curvature 1/km, the UAV's speed
+ * m/s and turn rate rad/s, the centre at v_f > 0 m/s.  Any output pointer
+ * may be NULL.  PHF_E_NONFINITE for a NaN or Inf input, PHF_E_BAD_ARG for
+ * t outside [0, 1] or v_f <= 0, PHF_E_DEGENERATE where sigma (or, for the
+ * turn rate, D) is 0 at t. */
 PHF_API PHF_WARN_UNUSED phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
                                                    phf_real t, phf_real *kappa, phf_real *speed,
                                                    phf_real *turn_rate);
