@@ -10,6 +10,17 @@
 
 #include "phf/phf_ph.h"
 
+/* The power of two c (exact) by which a preimage w is scaled to unit size:
+ * c = 1 when the largest |component| m of w[0..2] lies in [1 / big, big]
+ * (big a power of two, 2 .. 2^64), or is 0, Inf or NaN; else m c lies in
+ * [1 / big, big] too: for big = 2^64 in (1, 2^64] or [2^-64, 1), for a
+ * smaller big in [1, 2), the same c w for w at every scale 2^k outside
+ * the window.  The curve then scales by c^2, its curvature by 1 / c^2.
+ * c is at most 2^960 (m below 2^-1024, a subnormal preimage, stays below
+ * the window) and at least 2^-1023.  The bending energy (src/phf_ph.c,
+ * big 2^64) and phf_verify (src/phf_verify.c, 2^8) use it. */
+phf_real phf_ph_unit_scale(const phf_vec2 w[3], phf_real big);
+
 /* phf_ph5_bending_energy with *scratch as its working memory (not NULL). */
 PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy,
                                                      phf_real *err, phf_ph5_energy_scratch *scratch);

@@ -13,7 +13,9 @@
  * (km).  out[0..3] = a_lo, a_hi, b_lo, b_hi, so that a_lo <= A <= a_hi
  * and b_lo <= B <= b_hi coefficient by coefficient, for the exact
  * polynomials of w and slot (with room besides for the question's own
- * lincomb). */
+ * lincomb) -- of the segment scaled to unit size as the questions are
+ * (src/phf_verify.c, Scale: w -> c w, slot -> c^2 slot; c = 1 when the
+ * largest component of w is within 2^-8 .. 2^8). */
 PHF_WARN_UNUSED phf_status phf_verify_enclosure(const phf_vec2 w[3], phf_vec2 slot, int family,
                                                 phf_bpoly out[4]);
 

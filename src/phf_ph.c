@@ -1584,25 +1584,39 @@ static phf_status energy_unit(const phf_ph5 *seg, phf_real rtol, phf_real *energ
     return quad_unit(seg, rtol, energy, err, scratch);
 }
 
+phf_real phf_ph_unit_scale(const phf_vec2 w[3], phf_real big)
+{
+    const phf_real coarse = PHF_R(0x1p64), cap = PHF_R(0x1p960);
+    phf_real m = PHF_R(0.0), c = PHF_R(1.0), small = PHF_R(1.0) / big;
+    int i;
+    for (i = 0; i < 3; ++i) m = phf_max(m, phf_max(phf_fabs(w[i].x), phf_fabs(w[i].y)));
+    if (m >= small && m <= big) return c;   /* nearly always */
+    if (!(m > PHF_R(0.0)) || !(m < (phf_real)HUGE_VAL)) return c;   /* zero, Inf, NaN */
+    /* Bounded: 2^1024 / 2^64 < 2^(64 * 17), then at most 64 halvings or
+     * doublings. */
+    for (i = 0; i < 17 && m * c > coarse; ++i) c /= coarse;
+    for (i = 0; i < 17 && m * c < PHF_R(1.0) / coarse && c < cap; ++i) c *= coarse;
+    if (big < coarse) {   /* to m c in [1, 2): the same c w for every scale of w outside the window */
+        for (i = 0; i < 64 && !(m * c < PHF_R(2.0)); ++i) c *= PHF_R(0.5);
+        for (i = 0; i < 64 && m * c < PHF_R(1.0) && c < cap; ++i) c *= PHF_R(2.0);
+    }
+    return c;
+}
+
 /* E(c w) = E(w) / c^2 (the curve scales by c^2, its curvature by 1 / c^2):
  * a preimage far from unit size (a component beyond 2^64 or all below
- * 2^-64) is scaled by a power of two (exact) into that range before either
- * method, whose powers of |w|^2 would otherwise overflow or underflow;
- * *back = c^2 multiplies the result.  Returns seg or tmp. */
+ * 2^-64) is scaled by a power of two (exact, phf_ph_unit_scale) into that
+ * range before either method, whose powers of |w|^2 would otherwise
+ * overflow or underflow; *back = c^2 multiplies the result.  Returns seg
+ * or tmp. */
 static const phf_ph5 *energy_unit_scale(const phf_ph5 *seg, phf_ph5 *tmp, phf_real *back)
 {
-    const phf_real big = PHF_R(0x1p64), small = PHF_R(0x1p-64);
-    phf_real m = PHF_R(0.0), c = PHF_R(1.0), c2;
+    phf_real c = phf_ph_unit_scale(seg->w, PHF_R(0x1p64)), c2;
     int i;
     *back = PHF_R(1.0);
-    for (i = 0; i < 3; ++i) m = phf_max(m, phf_max(phf_fabs(seg->w[i].x), phf_fabs(seg->w[i].y)));
-    if (m >= small && m <= big) return seg;   /* nearly always */
-    /* zero, non-finite data: left to the argument checks */
-    if (!(m > PHF_R(0.0)) || !(m < (phf_real)HUGE_VAL) || !v2_finite3(seg->w[0], seg->w[1], seg->w[2])
-        || !phf_isfinite(seg->length))
-        return seg;
-    for (i = 0; i < 20 && m * c > big; ++i) c *= small;   /* bounded: 2^1024 / 2^64 < 2^(64 * 20) */
-    for (i = 0; i < 20 && m * c < small; ++i) c *= big;
+    /* unit size already (nearly always), or non-finite data: left to the argument checks */
+    if (!(c < PHF_R(1.0)) && !(c > PHF_R(1.0))) return seg;
+    if (!v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length)) return seg;
     c2 = c * c;
     *tmp = *seg;
     for (i = 0; i < 3; ++i) tmp->w[i] = phf_v2_scale(seg->w[i], c);

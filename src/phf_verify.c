@@ -1,6 +1,7 @@
 /* phf_verify.c -- certified curvature, speed and turn-rate checks on PH segments. */
 #include <stddef.h>
 #include "phf/phf_verify.h"
+#include "phf_internal_ph.h"
 #include "phf_internal_verify.h"
 
 /* Pieces one sign question may examine: bounded work per check. */
@@ -9,6 +10,20 @@
  * tested, so that a UAV exactly at its limit passes; the rounding has its
  * own bound on top (enclose). */
 #define REL_SLACK PHF_R(1e-12)
+/* w is scaled by a power of two (exact) to a largest component in
+ * [1 / UNIT_BIG, UNIT_BIG] (phf_ph_unit_scale): see "Scale" below. */
+#define UNIT_BIG PHF_R(0x1p8)
+/* A product of nonzero magnitudes at least this (the two smallest nonzero
+ * |coefficients| of a product's operands, a scalar times the smallest of
+ * its operand's) cannot underflow: see "Underflow" below. */
+#define UNDERFLOW_GUARD PHF_R(0x1p-990)
+/* v_f and a nonzero speed_min (m/s): their squares stay normal numbers
+ * (a square that rounded to 0 would ask a looser question; an upper
+ * limit's may, sign_question). */
+#define ARG_MIN PHF_R(0x1p-500)
+#define ARG_MAX PHF_R(0x1p500)
+/* The largest |s| max|B| a question's limit side is asked with (sign_question). */
+#define LIMIT_SIDE_MAX PHF_R(0x1p1000)
 
 const char *phf_constraint_str(phf_constraint c)
 {
@@ -36,6 +51,18 @@ const char *phf_constraint_str(phf_constraint c)
 static int w_is_valid(const phf_vec2 w[3])
 {
     return phf_v2_isfinite(w[0]) && phf_v2_isfinite(w[1]) && phf_v2_isfinite(w[2]);
+}
+
+/* The power of two c that scales w to unit size (Scale below). */
+static phf_real unit_scale(const phf_vec2 w[3])
+{
+    return phf_ph_unit_scale(w, UNIT_BIG);
+}
+
+/* A speed (m/s) the questions can square. */
+static int in_range(phf_real x)
+{
+    return x >= ARG_MIN && x <= ARG_MAX;
 }
 
 /* ---- The polynomials, each with an a-priori bound on its rounding --------
@@ -69,14 +96,80 @@ static int w_is_valid(const phf_vec2 w[3])
  *            j u_r (j + 1 factors, as (j + 1)^2 u_r <= 2), rounded once
  *            more, then a product and a sum: j + 4;
  *   deriv    m + 2 (a difference, a product).
- * enclose turns that into coefficientwise bounds for the sign questions. */
+ * enclose turns that into coefficientwise bounds for the sign questions.
+ *
+ * Scale: every question is asked of the segment scaled to unit size, w ->
+ * c w with c = 2^k (phf_ph_unit_scale: c = 1 for a largest component of w
+ * within 2^-8 .. 2^8, nearly always; else c w's is in [1, 2)): the curve
+ * scales by L = c^2, so the slot (km) is scaled by L, curvature and turn
+ * rate (1/km, rad/s) by 1 / L and their limits with them, speeds not at
+ * all (the UAV's speed is V_f times a ratio of lengths).  Every operation
+ * below is homogeneous, so a product by a power of two commutes with its
+ * rounding: the questions and their answers are those of the unscaled
+ * segment bit for bit wherever neither overflows or underflows; unscaled,
+ * sigma^2 D ~ |w|^12 leaves the range of doubles for segments below
+ * ~1e-50 km or beyond ~1e50 km.  The slot and the limits are multiplied
+ * by c (or divided) twice, so that L itself need not be representable.
+ *
+ * Underflow: the (1 + d) model above fails for a result in the subnormal
+ * range, where the error is absolute (<= 2^-1075).  It is covered by the
+ * same bound whenever the exact ABS value of that operation is >= 2^-1021
+ * (then 2^-1075 <= u_r times it, one factor (1 + d) per term as before).
+ * The ABS builders make sure of it (built.tiny): a product whose operands'
+ * smallest nonzero |coefficients| multiply to less than UNDERFLOW_GUARD,
+ * or a scalar times its operand's, could come within 2^-22 (binomial
+ * weights) or 2^-25 (degree elevation) of that range, and marks the
+ * polynomial; so does a scaled input (w, slot) that is not exact.  A
+ * question on a marked polynomial is answered "undecided", never yes:
+ * that takes a part of w ~2^-495 of its largest component, or a slot
+ * ~2^-495 of the segment's size (km / km), or a limit whose scaled value
+ * is subnormal.  sign_question checks its own lincomb the same way, and
+ * asks an upper limit too large for it as a smaller one (stricter).  What
+ * the guard does not cover: phf_bpoly_max's subdivision of the question
+ * polynomial f, whose coefficients may cancel to any size; there an
+ * underflow adds at most ~2^-1069 to a bound, which can only matter for
+ * an f whose positive part stays below that (a limit met to ~1e-300 of
+ * unit size).  A zero from underflow in a scaled curvature or turn-rate
+ * limit asks a stricter question (a yes still holds); speeds are not
+ * scaled, and the squares of v_f and speed_min stay normal (ARG_MIN ..
+ * ARG_MAX). */
 
 enum { VALUE = 0, ABS = 1 };   /* build mode */
 
 typedef struct built {
     phf_bpoly p;
-    int m;   /* rounding depth: at most m factors (1 + d) on any term of p's coefficients */
+    int m;      /* rounding depth: at most m factors (1 + d) on any term of p's coefficients */
+    int tiny;   /* ABS mode: 1 when a product on the way could have underflowed (no bound) */
 } built;
+
+/* The smallest nonzero |coefficient| of p; 1e300 when all are 0. */
+static phf_real min_nonzero(const phf_bpoly *p)
+{
+    phf_real m = PHF_R(1e300);
+    int i;
+    for (i = 0; i <= p->degree; ++i) {
+        phf_real a = phf_fabs(p->c[i]);
+        if (a > PHF_R(0.0) && a < m) m = a;
+    }
+    return m;
+}
+
+/* Could s p underflow somewhere (s != 0, Underflow above)? */
+static int scaled_tiny(phf_real s, const phf_bpoly *p)
+{
+    return (s < PHF_R(0.0) || s > PHF_R(0.0)) && phf_fabs(s) * min_nonzero(p) < UNDERFLOW_GUARD;
+}
+
+static int differs(phf_real a, phf_real b) { return a < b || a > b; }
+
+/* The largest |coefficient| of p. */
+static phf_real max_abs(const phf_bpoly *p)
+{
+    phf_real m = PHF_R(0.0);
+    int i;
+    for (i = 0; i <= p->degree; ++i) m = phf_max(m, phf_fabs(p->c[i]));
+    return m;
+}
 
 /* Depth added by raising a degree from `from` to `to` (phf_bpoly_elevate). */
 static int elevation_depth(int from, int to)
@@ -88,12 +181,16 @@ static int elevation_depth(int from, int to)
 
 static int imax(int a, int b) { return a > b ? a : b; }
 
-/* out may be a or b in these three. */
-static phf_status b_mul(const built *a, const built *b, built *out)
+/* out may be a or b in these three.  The underflow guard is that of the
+ * ABS run (the VALUE run's coefficients may cancel to any size). */
+static phf_status b_mul(int mode, const built *a, const built *b, built *out)
 {
     int m = a->m + b->m + (a->p.degree < b->p.degree ? a->p.degree : b->p.degree) + 5;
+    int tiny = a->tiny || b->tiny ||
+               (mode == ABS && min_nonzero(&a->p) * min_nonzero(&b->p) < UNDERFLOW_GUARD);
     phf_status st = phf_bpoly_mul(&a->p, &b->p, &out->p);
     out->m = m;
+    out->tiny = tiny;
     return st;
 }
 
@@ -101,10 +198,12 @@ static phf_status b_lincomb(int mode, phf_real sa, const built *a, phf_real sb, 
 {
     int n = imax(a->p.degree, b->p.degree);
     int m = imax(a->m + elevation_depth(a->p.degree, n), b->m + elevation_depth(b->p.degree, n)) + 2;
+    int tiny = a->tiny || b->tiny || (mode == ABS && (scaled_tiny(sa, &a->p) || scaled_tiny(sb, &b->p)));
     phf_status st;
     if (mode == ABS) { sa = phf_fabs(sa); sb = phf_fabs(sb); }
     st = phf_bpoly_lincomb(sa, &a->p, sb, &b->p, &out->p);
     out->m = m;
+    out->tiny = tiny;
     return st;
 }
 
@@ -112,34 +211,43 @@ static void b_deriv(int mode, const built *a, built *out)
 {
     int n = a->p.degree, i;
     out->m = a->m + 2;
+    out->tiny = a->tiny;   /* n (c[i+1] +- c[i]): exact in the subnormal range, n an integer <= 4 */
     if (mode == VALUE || n == 0) { phf_bpoly_deriv(&a->p, &out->p); return; }
     for (i = 0; i < n; ++i) out->p.c[i] = (phf_real)n * (a->p.c[i + 1] + a->p.c[i]);
     out->p.degree = n - 1;
 }
 
-/* For w = u + i v: sigma = u^2 + v^2, n = 2 (u v' - v u') and, when sigma2
- * is not NULL, sigma2 = sigma^2.  Always the same operations on the same
- * numbers, so every caller that rebuilds them gets the same bits. */
+/* For w = u + i v, scaled to unit size (c w, c = unit_scale(w)): sigma =
+ * u^2 + v^2, n = 2 (u v' - v u') and, when sigma2 is not NULL, sigma2 =
+ * sigma^2.  Always the same operations on the same numbers, so every
+ * caller that rebuilds them gets the same bits. */
 static NOINLINE phf_status build_polys(const phf_vec2 w[3], int mode, built *sigma, built *n, built *sigma2)
 {
     built u, v, t;   /* no output aliases an input */
+    phf_real c = unit_scale(w);
     phf_status st;
     int i;
     u.p.degree = v.p.degree = 2;
-    u.m = v.m = 0;   /* the inputs are exact */
+    u.m = v.m = 0;   /* the inputs are exact ... */
+    u.tiny = v.tiny = 0;
     for (i = 0; i < 3; ++i) {
-        u.p.c[i] = mode == ABS ? phf_fabs(w[i].x) : w[i].x;
-        v.p.c[i] = mode == ABS ? phf_fabs(w[i].y) : w[i].y;
+        u.p.c[i] = w[i].x * c;
+        v.p.c[i] = w[i].y * c;
+        if (mode == ABS) {   /* ... when their scaling is: not in the subnormal range */
+            if (differs(u.p.c[i] / c, w[i].x) || differs(v.p.c[i] / c, w[i].y)) u.tiny = 1;
+            u.p.c[i] = phf_fabs(u.p.c[i]);
+            v.p.c[i] = phf_fabs(v.p.c[i]);
+        }
     }
-    if ((st = b_mul(&u, &u, &t)) != PHF_OK) return st;
-    if ((st = b_mul(&v, &v, n)) != PHF_OK) return st;
+    if ((st = b_mul(mode, &u, &u, &t)) != PHF_OK) return st;
+    if ((st = b_mul(mode, &v, &v, n)) != PHF_OK) return st;
     if ((st = b_lincomb(mode, PHF_R(1.0), &t, PHF_R(1.0), n, sigma)) != PHF_OK) return st;
     b_deriv(mode, &v, &t);                                                /* v' */
-    if ((st = b_mul(&u, &t, n)) != PHF_OK) return st;                     /* u v' */
+    if ((st = b_mul(mode, &u, &t, n)) != PHF_OK) return st;               /* u v' */
     b_deriv(mode, &u, &t);                                                /* u' */
-    if ((st = b_mul(&v, &t, &u)) != PHF_OK) return st;                    /* v u' */
+    if ((st = b_mul(mode, &v, &t, &u)) != PHF_OK) return st;              /* v u' */
     if ((st = b_lincomb(mode, PHF_R(2.0), n, PHF_R(-2.0), &u, n)) != PHF_OK) return st;
-    return sigma2 ? b_mul(sigma, sigma, sigma2) : PHF_OK;
+    return sigma2 ? b_mul(mode, sigma, sigma, sigma2) : PHF_OK;
 }
 
 /* The curvature question's polynomials: N into n, sigma^2 into s2. */
@@ -149,36 +257,36 @@ static NOINLINE phf_status curvature_polys(const phf_vec2 w[3], int mode, built 
     return build_polys(w, mode, &sigma, n, s2);
 }
 
-/* d = D = (sigma^2 - N y)^2 + (N x)^2 and s4 = sigma^4. */
+/* d = D = (sigma^2 - N y)^2 + (N x)^2 and s4 = sigma^4 (slot scaled). */
 static NOINLINE phf_status speed_polys(const phf_vec2 w[3], phf_vec2 slot, int mode, built *d, built *s4)
 {
     built n, sigma2, x, y;   /* x holds sigma until it is no longer needed */
     phf_status st;
     if ((st = build_polys(w, mode, &x, &n, &sigma2)) != PHF_OK) return st;
     if ((st = b_lincomb(mode, PHF_R(1.0), &sigma2, -slot.y, &n, &x)) != PHF_OK) return st;
-    if ((st = b_mul(&x, &x, &y)) != PHF_OK) return st;                        /* (sigma^2 - N y)^2 */
+    if ((st = b_mul(mode, &x, &x, &y)) != PHF_OK) return st;                  /* (sigma^2 - N y)^2 */
     if ((st = b_lincomb(mode, slot.x, &n, PHF_R(0.0), &n, &x)) != PHF_OK) return st;   /* N x */
-    if ((st = b_mul(&x, &x, s4)) != PHF_OK) return st;                        /* (N x)^2 */
+    if ((st = b_mul(mode, &x, &x, s4)) != PHF_OK) return st;                  /* (N x)^2 */
     if ((st = b_lincomb(mode, PHF_R(1.0), &y, PHF_R(1.0), s4, d)) != PHF_OK) return st;
-    return b_mul(&sigma2, &sigma2, s4);
+    return b_mul(mode, &sigma2, &sigma2, s4);
 }
 
 /* From d = D: lead = N D + x (N' sigma - 2 N sigma') sigma^2 into d, and
- * s2d = sigma^2 D. */
+ * s2d = sigma^2 D (slot scaled). */
 static NOINLINE phf_status turn_polys(const phf_vec2 w[3], phf_vec2 slot, int mode, built *d, built *s2d)
 {
     built s, n, x, y;   /* s: sigma, then N D */
     phf_status st;
     if ((st = build_polys(w, mode, &s, &n, NULL)) != PHF_OK) return st;
     b_deriv(mode, &n, &x);                                                    /* N' */
-    if ((st = b_mul(&x, &s, &y)) != PHF_OK) return st;                        /* N' sigma */
+    if ((st = b_mul(mode, &x, &s, &y)) != PHF_OK) return st;                  /* N' sigma */
     b_deriv(mode, &s, &x);                                                    /* sigma' */
-    if ((st = b_mul(&n, &x, &x)) != PHF_OK) return st;                        /* N sigma' */
+    if ((st = b_mul(mode, &n, &x, &x)) != PHF_OK) return st;                  /* N sigma' */
     if ((st = b_lincomb(mode, slot.x, &y, PHF_R(-2.0) * slot.x, &x, &x)) != PHF_OK) return st;
-    if ((st = b_mul(&s, &s, &y)) != PHF_OK) return st;                        /* sigma^2 */
-    if ((st = b_mul(&x, &y, &x)) != PHF_OK) return st;
-    if ((st = b_mul(&y, d, s2d)) != PHF_OK) return st;                        /* sigma^2 D */
-    if ((st = b_mul(&n, d, &s)) != PHF_OK) return st;                         /* N D */
+    if ((st = b_mul(mode, &s, &s, &y)) != PHF_OK) return st;                  /* sigma^2 */
+    if ((st = b_mul(mode, &x, &y, &x)) != PHF_OK) return st;
+    if ((st = b_mul(mode, &y, d, s2d)) != PHF_OK) return st;                  /* sigma^2 D */
+    if ((st = b_mul(mode, &n, d, &s)) != PHF_OK) return st;                   /* N D */
     return b_lincomb(mode, PHF_R(1.0), &s, PHF_R(1.0), &x, d);
 }
 
@@ -232,14 +340,37 @@ static void enclose(int n, built *lo, built *hi)
         hi->p.c[i] = v + r;
     }
     hi->p.degree = d;
+    lo->tiny = hi->tiny;   /* (r may be subnormal: off by < 2^-1075, within the 8 spare units of g) */
 }
 
+/* The slot (km) of the segment scaled to unit size: times c^2, c =
+ * unit_scale(w); *inexact set when that was not exact. */
+static NOINLINE phf_vec2 scaled_slot(const phf_vec2 w[3], phf_vec2 slot, int *inexact)
+{
+    phf_real c = unit_scale(w);
+    phf_vec2 r;
+    r.x = slot.x * c * c;
+    r.y = slot.y * c * c;
+    *inexact = differs(r.x / c / c, slot.x) || differs(r.y / c / c, slot.y);
+    return r;
+}
+
+/* A curvature or turn rate limit (1/km) of the segment scaled to unit size. */
+static NOINLINE phf_real scaled_limit(const phf_vec2 w[3], phf_real k)
+{
+    phf_real c = unit_scale(w);
+    return k / c / c;
+}
+
+/* The enclosure of a family of the segment scaled to unit size. */
 static NOINLINE phf_status family_enclosure(const phf_vec2 w[3], phf_vec2 slot, int family, enclosure *e)
 {
     phf_status st;
-    int n;
+    int n, inexact;
+    slot = scaled_slot(w, slot, &inexact);
     if ((st = family_polys(w, slot, family, VALUE, &e->a_lo, &e->b_lo)) != PHF_OK) return st;
     if ((st = family_polys(w, slot, family, ABS, &e->a_hi, &e->b_hi)) != PHF_OK) return st;
+    if (inexact) e->a_hi.tiny = 1;
     n = imax(e->a_lo.p.degree, e->b_lo.p.degree);
     enclose(n, &e->a_lo, &e->a_hi);
     enclose(n, &e->b_lo, &e->b_hi);
@@ -270,15 +401,33 @@ phf_status phf_verify_enclosure(const phf_vec2 w[3], phf_vec2 slot, int family, 
  * included: a yes is rigorous.  Near an interior slow point of sigma, where
  * the coefficients' rounding exceeds the quantity, the answer is no or
  * undecided, never a wrong yes.  0 = yes, 1 = no (a point where the bound
- * polynomial is > 0; t set), -1 = undecided, <-1 status. */
+ * polynomial is > 0; t set), -1 = undecided, <-1 status.  Undecided, t 0,
+ * without asking, when a product could have underflowed (Underflow above:
+ * the enclosure's, or this lincomb's).  A limit side s B whose scalar s <
+ * 0 (an upper limit) is so large, in the scaled segment's units, that s B
+ * would come near overflow (a limit that the scaling took beyond the
+ * doubles, or kappa_max = 1e300 on a long segment) is asked with the
+ * smaller |s| that LIMIT_SIDE_MAX allows: stricter, since B >= 0, so a yes
+ * still holds. */
 static int sign_question(phf_real sa, phf_real sb, const enclosure *e, phf_real rel_slack, phf_real *t_bad,
                          phf_status *st)
 {
     phf_bpoly f;
     phf_bpoly_max_result r;
     phf_real s = sb - rel_slack * phf_fabs(sb);
-    *st = phf_bpoly_lincomb(sa, sa > PHF_R(0.0) ? &e->a_hi.p : &e->a_lo.p, s,
-                            s > PHF_R(0.0) ? &e->b_hi.p : &e->b_lo.p, &f);
+    const phf_bpoly *pa = sa > PHF_R(0.0) ? &e->a_hi.p : &e->a_lo.p, *pb = s > PHF_R(0.0) ? &e->b_hi.p : &e->b_lo.p;
+    if (s < PHF_R(0.0)) {
+        /* cap < 0; s < 2 cap keeps the exact scalar, within its roundings of s, below cap */
+        phf_real cap = -LIMIT_SIDE_MAX / phf_max(max_abs(pb), PHF_R(1.0));
+        if (s < PHF_R(2.0) * cap) s = cap;
+    }
+    *st = PHF_OK;
+    if (e->a_hi.tiny || e->b_hi.tiny || !phf_isfinite(sa) || !phf_isfinite(s) || scaled_tiny(sa, pa) ||
+        scaled_tiny(s, pb)) {
+        *t_bad = PHF_R(0.0);
+        return -1;
+    }
+    *st = phf_bpoly_lincomb(sa, pa, s, pb, &f);
     if (*st != PHF_OK) return -2;
     *st = phf_bpoly_max(&f, PHF_R(0.0), PHF_R(0.0), MAX_PIECES, &r);
     if (*st != PHF_OK) return -2;
@@ -318,14 +467,18 @@ static int check_one(phf_real sa, phf_real sb, const enclosure *e, phf_constrain
     return 1;
 }
 
-/* kappa, speed and turn rate at t (inputs already checked). */
+/* kappa, speed and turn rate at t (inputs already checked), from the
+ * segment scaled to unit size as the questions are (Scale above): kappa
+ * and the turn rate scaled back by c^2. */
 static NOINLINE phf_status eval_at(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real t,
                                    phf_real *kappa, phf_real *speed, phf_real *turn_rate)
 {
     built sigma, np;
     phf_bpoly deriv;
-    phf_real s, n, sd, nd, d, a, b;
+    phf_real s, n, sd, nd, d, a, b, c = unit_scale(w);
     phf_status st;
+    int inexact;   /* not certified here: the nearest scaled slot is as good as any */
+    slot = scaled_slot(w, slot, &inexact);
     if ((st = build_polys(w, VALUE, &sigma, &np, NULL)) != PHF_OK) return st;
     s = phf_bpoly_eval(&sigma.p, t);
     n = phf_bpoly_eval(&np.p, t);
@@ -337,11 +490,11 @@ static NOINLINE phf_status eval_at(const phf_vec2 w[3], phf_vec2 slot, phf_real 
     a = s * s - n * slot.y;
     b = n * slot.x;
     d = a * a + b * b;
-    if (kappa) *kappa = n / (s * s);
+    if (kappa) *kappa = n / (s * s) * c * c;
     if (speed) *speed = v_f * phf_sqrt(d) / (s * s);
     if (turn_rate) {
         if (!(d > PHF_R(0.0))) return PHF_E_DEGENERATE;
-        *turn_rate = v_f / PHF_R(1000.0) * (n / (s * s) + slot.x * (nd * s - PHF_R(2.0) * n * sd) / d);
+        *turn_rate = v_f / PHF_R(1000.0) * (n / (s * s) + slot.x * (nd * s - PHF_R(2.0) * n * sd) / d) * c * c;
     }
     return PHF_OK;
 }
@@ -376,15 +529,17 @@ phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max, phf_che
 {
     enclosure e;   /* N and sigma^2 */
     phf_vec2 centre = { PHF_R(0.0), PHF_R(0.0) };
+    phf_real k;
     phf_status st;
     if (!w || !out) return PHF_E_NULL;
     if (!w_is_valid(w) || !phf_isfinite(kappa_max)) return PHF_E_NONFINITE;
     if (!(kappa_max >= PHF_R(0.0))) return PHF_E_BAD_ARG;
     if ((st = family_enclosure(w, centre, FAMILY_CURVATURE, &e)) != PHF_OK) return st;
     set_ok(out);
-    /* |N| <= kappa_max sigma^2 */
-    if (check_one(PHF_R(1.0), -kappa_max, &e, PHF_CONSTRAINT_CURVATURE, out, &st) ||
-        check_one(PHF_R(-1.0), -kappa_max, &e, PHF_CONSTRAINT_CURVATURE, out, &st)) {
+    /* |N| <= k sigma^2, k = kappa_max of the scaled segment */
+    k = scaled_limit(w, kappa_max);
+    if (check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out, &st) ||
+        check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out, &st)) {
         if (st != PHF_OK) return st;
         out->limit = kappa_max;
         report_value(w, centre, PHF_R(1.0), out);
@@ -396,14 +551,14 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
                           phf_real speed_max, phf_real turn_rate_max, phf_check *out)
 {
     enclosure e;   /* D and sigma^4, then the turn-rate lead and sigma^2 D */
-    phf_real c;
+    phf_real k;
     phf_status st = PHF_OK;
     if (!w || !out) return PHF_E_NULL;
     if (!w_is_valid(w) || !phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(speed_min) ||
         !phf_isfinite(speed_max) || !phf_isfinite(turn_rate_max))
         return PHF_E_NONFINITE;
-    if (!(v_f > PHF_R(0.0)) || !(speed_min >= PHF_R(0.0)) || !(speed_max > speed_min) ||
-        !(turn_rate_max > PHF_R(0.0)))
+    if (!in_range(v_f) || !(speed_min >= PHF_R(0.0)) || (speed_min > PHF_R(0.0) && !in_range(speed_min)) ||
+        !(speed_max > speed_min) || !(turn_rate_max > PHF_R(0.0)))
         return PHF_E_BAD_ARG;
     if ((st = family_enclosure(w, slot, FAMILY_SPEED, &e)) != PHF_OK) return st;
     set_ok(out);
@@ -417,13 +572,13 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
         if (st != PHF_OK) return st;
         out->limit = speed_min;
     } else {
-        /* Turn rate: +-(N D + x (N' sigma - 2 N sigma') sigma^2) <= c sigma^2 D,
-         * c = 1000 omega_max / V_f in 1/km. */
+        /* Turn rate: +-(N D + x (N' sigma - 2 N sigma') sigma^2) <= k sigma^2 D,
+         * k = 1000 omega_max / V_f in 1/km, of the scaled segment. */
         if (st != PHF_OK) return st;
-        c = PHF_R(1000.0) * turn_rate_max / v_f;
+        k = scaled_limit(w, PHF_R(1000.0) * turn_rate_max / v_f);
         if ((st = family_enclosure(w, slot, FAMILY_TURN, &e)) != PHF_OK) return st;
-        if (check_one(PHF_R(1.0), -c, &e, PHF_CONSTRAINT_TURN_RATE, out, &st) ||
-            check_one(PHF_R(-1.0), -c, &e, PHF_CONSTRAINT_TURN_RATE, out, &st)) {
+        if (check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out, &st) ||
+            check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out, &st)) {
             if (st != PHF_OK) return st;
             out->limit = turn_rate_max;
         }
@@ -449,19 +604,22 @@ enum { EXT_SPEED_HI = 0, EXT_SPEED_LO = 1, EXT_TURN = 2 };
 
 /* Is quantity `kind` within the limit lim on the whole segment (speed <= lim,
  * speed >= lim, |turn rate| <= lim)?  The sign questions of phf_verify_uav,
- * on the enclosure of the quantity's family. */
-static int ext_question(const enclosure *e, int kind, phf_real v_f, phf_real lim, phf_real *t, phf_status *st)
+ * on the enclosure of the quantity's family (of the segment scaled by c). */
+static int ext_question(const enclosure *e, int kind, phf_real v_f, phf_real c, phf_real lim, phf_real *t,
+                        phf_status *st)
 {
     int r;
     *st = PHF_OK;
     if (kind == EXT_SPEED_HI) return sign_question(v_f * v_f, -lim * lim, e, EXT_REL_SLACK, t, st);
-    if (kind == EXT_SPEED_LO)
+    if (kind == EXT_SPEED_LO) {
+        if (lim > PHF_R(0.0) && !(lim * lim > PHF_R(0.0))) { *t = PHF_R(0.0); return -1; }   /* lim^2 underflows */
         return lim <= PHF_R(0.0) ? 0 : sign_question(-v_f * v_f, lim * lim, e, EXT_REL_SLACK, t, st);
+    }
     {
-        phf_real c = PHF_R(1000.0) * lim / v_f;
-        r = sign_question(PHF_R(1.0), -c, e, EXT_REL_SLACK, t, st);
+        phf_real k = PHF_R(1000.0) * lim / v_f / c / c;
+        r = sign_question(PHF_R(1.0), -k, e, EXT_REL_SLACK, t, st);
         if (r != 0) return r;
-        return sign_question(PHF_R(-1.0), -c, e, EXT_REL_SLACK, t, st);
+        return sign_question(PHF_R(-1.0), -k, e, EXT_REL_SLACK, t, st);
     }
 }
 
@@ -479,21 +637,24 @@ static phf_status ext_value(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, in
 
 /* Bisection on the limit for one quantity q (signed as in ext_value):
  * *att (attained, at *t_att) rises with every refutation's witness, *cert
- * (proven q <= *cert) falls with every proof. */
-static phf_status ext_bisect(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, const enclosure *e,
+ * (proven q <= *cert) falls with every proof.  The absolute tolerance of
+ * the turn rate is EXT_ABS_TOL of the segment scaled by c (times c^2 in
+ * rad/s), so that the search is the same at every scale. */
+static phf_status ext_bisect(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real c, const enclosure *e,
                              int kind, phf_real rel_tol, phf_real *att, phf_real *t_att, phf_real *cert,
                              int *converged, int *questions)
 {
     phf_real sgn = kind == EXT_SPEED_LO ? PHF_R(-1.0) : PHF_R(1.0);
-    phf_real a = *att, b = EXT_UNBOUNDED, gap = PHF_R(0.5) * rel_tol * phf_fabs(*att) + EXT_ABS_TOL;
+    phf_real abs_tol = kind == EXT_TURN ? EXT_ABS_TOL * c * c : EXT_ABS_TOL;
+    phf_real a = *att, b = EXT_UNBOUNDED, gap = PHF_R(0.5) * rel_tol * phf_fabs(*att) + abs_tol;
     int have_b = 0, it;
     phf_status st;
     for (it = 0; it < EXT_MAX_QUESTIONS; ++it) {
         phf_real lim, t = PHF_R(0.0), q;
         int r;
-        if (have_b && b - *att <= rel_tol * phf_fabs(*att) + EXT_ABS_TOL) break;
+        if (have_b && b - *att <= rel_tol * phf_fabs(*att) + abs_tol) break;
         lim = have_b ? PHF_R(0.5) * (a + b) : a + gap;
-        r = ext_question(e, kind, v_f, sgn * lim, &t, &st);
+        r = ext_question(e, kind, v_f, c, sgn * lim, &t, &st);
         ++*questions;
         if (r == -2) return st;
         if (r == 0) {
@@ -509,7 +670,7 @@ static phf_status ext_bisect(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, c
         if (!have_b) gap *= PHF_R(2.0);
     }
     *cert = b;
-    if (!(have_b && b - *att <= rel_tol * phf_fabs(*att) + EXT_ABS_TOL)) *converged = 0;
+    if (!(have_b && b - *att <= rel_tol * phf_fabs(*att) + abs_tol)) *converged = 0;
     return PHF_OK;
 }
 
@@ -517,13 +678,14 @@ phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v
                                   phf_uav_extrema *out)
 {
     enclosure e;   /* of the speeds' family, then of the turn rate's */
-    phf_real att[3], t_att[3], cert[3];
+    phf_real att[3], t_att[3], cert[3], c;
     phf_status st;
     int k, kind;
     if (!w || !out) return PHF_E_NULL;
     if (!w_is_valid(w) || !phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(rel_tol))
         return PHF_E_NONFINITE;
-    if (!(v_f > PHF_R(0.0)) || !(rel_tol > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    if (!in_range(v_f) || !(rel_tol > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    c = unit_scale(w);
     for (kind = 0; kind < 3; ++kind) { att[kind] = -EXT_UNBOUNDED; t_att[kind] = PHF_R(0.0); }
     for (k = 0; k <= EXT_SAMPLES; ++k) {
         phf_real t = (phf_real)k / EXT_SAMPLES;
@@ -539,7 +701,7 @@ phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v
         if ((kind == EXT_SPEED_HI || kind == EXT_TURN) &&
             (st = family_enclosure(w, slot, kind == EXT_TURN ? FAMILY_TURN : FAMILY_SPEED, &e)) != PHF_OK)
             return st;
-        if ((st = ext_bisect(w, slot, v_f, &e, kind, rel_tol, &att[kind], &t_att[kind], &cert[kind],
+        if ((st = ext_bisect(w, slot, v_f, c, &e, kind, rel_tol, &att[kind], &t_att[kind], &cert[kind],
                              &out->converged, &out->questions)) != PHF_OK)
             return st;
     }

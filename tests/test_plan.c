@@ -355,14 +355,19 @@ START_TEST(blocked_unreachable_and_bad_input)
 END_TEST
 
 /* A certified check that fails with a status is reported as what it is:
- * not proven (decided = 0, value 0), not a violation found.  A path 2e100
- * km long (an empty map that large): its segments' speed polynomials
- * overflow, so phf_verify_uav returns a status for every UAV; the plan used
- * to report a turn-rate violation of value 0 there (phf_plan.h). */
+ * not proven (decided = 0, value 0), not a violation found.  The formation
+ * at 1e-160 m/s (every speed and turn rate of the paper's scaled alike):
+ * phf_verify_uav refuses v_f, whose square is no longer a normal number
+ * (PHF_E_BAD_ARG), for every UAV; the plan used to report a turn-rate
+ * violation of value 0 for such a status (phf_plan.h).  A path 2e100 km
+ * long (an empty map that large), whose speed polynomials overflowed
+ * (a status for every UAV) before phf_verify scaled segments to unit
+ * size, is verified. */
 START_TEST(a_check_that_fails_is_reported_not_proven)
 {
     phf_scenario sc;
     phf_plan_settings set;
+    int u;
     paper_pose_fill[0](&sc, &set);
     set.opt.generations = 2; set.opt.populations = 1; set.opt.particles = 4;
     sc.map.n_rects = 0; sc.map.n_radars = 0;
@@ -370,6 +375,17 @@ START_TEST(a_check_that_fails_is_reported_not_proven)
     sc.map.area[2] = sc.map.area[3] = 1.7e308;
     sc.start.x = -1e100; sc.start.y = 0.0; sc.start.heading = 0.0;
     sc.goal.x = 1e100; sc.goal.y = 0.0; sc.goal.heading = 0.0;
+    ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
+    ck_assert_int_ge(res.n_segments, 1);
+    ck_assert(res.feasible);
+    paper_pose_fill[0](&sc, &set);
+    set.opt.generations = 2; set.opt.populations = 1; set.opt.particles = 4;
+    for (u = 0; u < sc.formation.n_slots; ++u) {
+        sc.formation.uav[u].speed_min *= 1e-162;
+        sc.formation.uav[u].speed_max *= 1e-162;
+        sc.formation.uav[u].turn_rate_max *= 1e-162;
+    }
+    sc.formation.speed *= 1e-162;
     ck_assert_ok(phf_plan(&sc, &set, &ws, &res));
     ck_assert_int_ge(res.n_segments, 1);
     ck_assert(!res.feasible);

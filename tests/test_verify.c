@@ -382,6 +382,197 @@ START_TEST(zero_speed_min_is_never_broken)
 }
 END_TEST
 
+/* ---- Every scale ------------------------------------------------------------ */
+
+/* The checks of one segment: two curvature verdicts (a limit 1e-3 above
+ * the dense maximum, one below), three UAV verdicts (all met, speed max
+ * broken, turn rate broken) and the extrema, at the scale 2^j of the
+ * curve (w by 2^(j/2), the slot by 2^j, curvature and turn-rate limits
+ * by 2^-j; speeds are ratios of lengths, unchanged). */
+typedef struct { phf_check ck[5]; phf_status st[5]; phf_uav_extrema e; phf_status est; } scale_run;
+
+static double largest_component(const phf_vec2 w[3])
+{
+    double m = 0.0;
+    int i;
+    for (i = 0; i < 3; ++i) m = fmax(m, fmax(fabs(w[i].x), fabs(w[i].y)));
+    return m;
+}
+
+static void run_at_scale(const phf_vec2 w0[3], phf_vec2 slot0, const extremes *x, int j, scale_run *out)
+{
+    double h = ldexp(1.0, j / 2), l = ldexp(1.0, j), il = ldexp(1.0, -j);
+    phf_vec2 w[3], slot = phf_v2(slot0.x * l, slot0.y * l);
+    int i;
+    for (i = 0; i < 3; ++i) w[i] = phf_v2(w0[i].x * h, w0[i].y * h);
+    memset(out, 0, sizeof *out);
+    out->st[0] = phf_verify_curvature(w, x->kmax * 1.001 * il, &out->ck[0]);
+    out->st[1] = phf_verify_curvature(w, x->kmax * 0.999 * il, &out->ck[1]);
+    out->st[2] = phf_verify_uav(w, slot, 100.0, x->vmin * 0.999, x->vmax * 1.001, x->wmax * 1.001 * il, &out->ck[2]);
+    out->st[3] = phf_verify_uav(w, slot, 100.0, x->vmin * 0.999, x->vmax * 0.999, x->wmax * 1.001 * il, &out->ck[3]);
+    out->st[4] = phf_verify_uav(w, slot, 100.0, x->vmin * 0.999, x->vmax * 1.001, x->wmax * 0.999 * il, &out->ck[4]);
+    out->est = phf_verify_uav_extrema(w, slot, 100.0, 1e-6, &out->e);
+}
+
+/* The same segment at every scale 2^-300 .. 2^300 (unscaled, sigma^2 D ~
+ * |w|^12 left the doubles: a quarter turn of radius 1e-65 km passed a
+ * turn-rate limit 1e65 times below its turn rate, and at 1e60 km the
+ * checks returned PHF_E_NONFINITE): the same verdicts, the same t, the
+ * same values and extrema times the power of two, bit for bit. */
+START_TEST(verdicts_and_extrema_are_the_same_at_every_scale)
+{
+    phf_ph5 quarter;
+    phf_vec2 segs[4][3], slots[4];
+    phf_rng r;
+    int n, j, k;
+    ck_assert_ok(phf_ph5_hermite(phf_v2(0.0, 0.0), 0.0, 1.5, phf_v2(1.0, 1.0), PHF_HALF_PI, 1.5, &quarter));
+    memcpy(segs[0], quarter.w, sizeof segs[0]);
+    slots[0] = phf_v2(0.05, -0.03);
+    segs[1][0] = phf_v2(1.0, 0.0); segs[1][1] = phf_v2(1.0, 0.6); segs[1][2] = phf_v2(1.0, -0.6);
+    slots[1] = phf_v2(0.5, 0.0);   /* the S-bend, a UAV ahead */
+    phf_rng_seed(&r, 34u, 0u);
+    for (n = 2; n < 4; ++n) {
+        random_w(&r, segs[n]);
+        slots[n] = phf_v2(test_uniform(&r, -0.8, 0.8), test_uniform(&r, -0.8, 0.8));
+    }
+    for (n = 0; n < 4; ++n) {
+        extremes x;
+        scale_run base, run;
+        /* largest component in [1, 2), where the scaling puts every segment
+         * outside its window (2^-8 .. 2^8): then bit for bit the same */
+        while (largest_component(segs[n]) >= 2.0) {
+            for (k = 0; k < 3; ++k) segs[n][k] = phf_v2(segs[n][k].x / 2, segs[n][k].y / 2);
+            slots[n] = phf_v2(slots[n].x / 4, slots[n].y / 4);
+        }
+        x = dense_extremes(segs[n], slots[n]);
+        run_at_scale(segs[n], slots[n], &x, 0, &base);
+        for (k = 0; k < 5; ++k) ck_assert_ok(base.st[k]);
+        ck_assert_ok(base.est);
+        ck_assert(base.ck[0].ok && !base.ck[1].ok && base.ck[2].ok && !base.ck[3].ok);
+        ck_assert(base.ck[3].which == PHF_CONSTRAINT_SPEED_MAX && base.e.converged);
+        for (j = -300; j <= 300; j += j > -20 && j < 20 ? 2 : 20) {
+            double il = ldexp(1.0, -j);
+            /* 2^-16 .. 2^16, w inside the window, is not scaled: the same by
+             * homogeneity, but for the extrema's turn rate, whose absolute
+             * tolerance (1e-12 rad/s) is then not scaled with it */
+            int inside = j > -18 && j < 18;
+            run_at_scale(segs[n], slots[n], &x, j, &run);
+            for (k = 0; k < 5; ++k) {
+                const phf_check *a = &base.ck[k], *b = &run.ck[k];
+                int curv_or_turn = b->which == PHF_CONSTRAINT_CURVATURE || b->which == PHF_CONSTRAINT_TURN_RATE;
+                double f = curv_or_turn ? il : 1.0;
+                ck_assert_msg(run.st[k] == PHF_OK, "segment %d, scale 2^%d, check %d: %s", n, j, k,
+                              phf_status_name(run.st[k]));
+                ck_assert_msg(b->ok == a->ok && b->which == a->which && b->decided == a->decided && b->t == a->t,
+                              "segment %d, scale 2^%d, check %d: ok %d (%s) t %.17g, unscaled ok %d (%s) t %.17g", n, j,
+                              k, b->ok, phf_constraint_str(b->which), b->t, a->ok, phf_constraint_str(a->which), a->t);
+                ck_assert_msg(b->value == a->value * f && b->limit == a->limit * f,
+                              "segment %d, scale 2^%d, check %d: value %.17g limit %.17g, unscaled %.17g %.17g", n, j,
+                              k, b->value, b->limit, a->value, a->limit);
+            }
+            ck_assert_msg(run.est == PHF_OK, "segment %d, scale 2^%d: extrema %s", n, j, phf_status_name(run.est));
+            if (inside) {
+                ck_assert(run.e.speed_lo == base.e.speed_lo && run.e.speed_hi == base.e.speed_hi &&
+                          run.e.speed_lo_cert == base.e.speed_lo_cert && run.e.speed_hi_cert == base.e.speed_hi_cert);
+                ck_assert(run.e.converged && run.e.turn_rate <= run.e.turn_rate_cert);
+                ck_assert_close(run.e.turn_rate, base.e.turn_rate * il, 1e-6 * base.e.turn_rate * il);
+                ck_assert_close(run.e.turn_rate_cert, base.e.turn_rate_cert * il, 2e-6 * base.e.turn_rate * il);
+                continue;
+            }
+            ck_assert_msg(run.e.speed_lo == base.e.speed_lo && run.e.speed_hi == base.e.speed_hi &&
+                          run.e.speed_lo_cert == base.e.speed_lo_cert && run.e.speed_hi_cert == base.e.speed_hi_cert &&
+                          run.e.turn_rate == base.e.turn_rate * il && run.e.turn_rate_cert == base.e.turn_rate_cert * il &&
+                          run.e.t_speed_lo == base.e.t_speed_lo && run.e.t_speed_hi == base.e.t_speed_hi &&
+                          run.e.t_turn_rate == base.e.t_turn_rate && run.e.converged == base.e.converged &&
+                          run.e.questions == base.e.questions,
+                          "segment %d, scale 2^%d: extrema differ (turn rate %.17g, cert %.17g; unscaled times the "
+                          "scale %.17g, %.17g)", n, j, run.e.turn_rate, run.e.turn_rate_cert, base.e.turn_rate * il,
+                          base.e.turn_rate_cert * il);
+        }
+    }
+}
+END_TEST
+
+/* The reproducer: a quarter turn of radius ~1e-65 km, the UAV at the
+ * centre, a turn-rate limit of 0.1 rad/s: the turn rate is ~9e63 rad/s
+ * (phf_verify_eval), and the check must say so (it said ok); at 1e60 km
+ * (turn rate ~1e-61 rad/s) every limit holds. */
+START_TEST(tiny_and_huge_segments_are_decided)
+{
+    phf_ph5 quarter;
+    phf_vec2 w[3];
+    phf_check ck;
+    double q = sqrt(1e-65), om;
+    int i;
+    ck_assert_ok(phf_ph5_hermite(phf_v2(0.0, 0.0), 0.0, 1.5, phf_v2(1.0, 1.0), PHF_HALF_PI, 1.5, &quarter));
+    for (i = 0; i < 3; ++i) w[i] = phf_v2(q * quarter.w[i].x, q * quarter.w[i].y);
+    ck_assert_ok(phf_verify_eval(w, phf_v2(0.0, 0.0), 100.0, 0.5, NULL, NULL, &om));
+    ck_assert(om > 1e63);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.0), 100.0, 80.0, 125.0, 0.1, &ck));
+    ck_assert(!ck.ok && ck.which == PHF_CONSTRAINT_TURN_RATE && ck.decided && ck.value > 1e63);
+    ck_assert_ok(phf_verify_curvature(w, 1e60, &ck));
+    ck_assert(!ck.ok && ck.which == PHF_CONSTRAINT_CURVATURE && ck.decided);
+    q = sqrt(1e60);
+    for (i = 0; i < 3; ++i) w[i] = phf_v2(q * quarter.w[i].x, q * quarter.w[i].y);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.05, -0.05), 100.0, 80.0, 125.0, 0.1, &ck));
+    ck_assert(ck.ok);
+    ck_assert_ok(phf_verify_curvature(w, 1e-59, &ck));
+    ck_assert(ck.ok);
+    ck_assert_ok(phf_verify_curvature(w, 1e-61, &ck));
+    ck_assert(!ck.ok && ck.decided);
+    /* "no limit" (1e300 1/km is 1e360 of the segment scaled to unit size:
+     * asked as a smaller one, which still holds) */
+    ck_assert_ok(phf_verify_curvature(w, 1e300, &ck));
+    ck_assert(ck.ok);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.05, -0.05), 100.0, 80.0, 125.0, 1e300, &ck));
+    ck_assert(ck.ok);
+}
+END_TEST
+
+/* Where a product could still underflow after the scaling (a part of w
+ * or a slot some 2^-500 of the segment's size, a limit that scales to a
+ * subnormal number), the rounding bound does not hold, and nothing is
+ * proven there: the verdict is "not proven" (decided 0), never ok.  The
+ * same segments without that part are proven. */
+START_TEST(what_could_underflow_is_not_proven)
+{
+    phf_vec2 w[3] = { { 2.0, 0.0 }, { 2.0, 0.5 }, { 1.5, 1.0 } };
+    phf_check ck;
+    phf_uav_extrema e;
+    ck_assert_ok(phf_verify_curvature(w, 10.0, &ck));
+    ck_assert(ck.ok);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 10.0, 1000.0, 10.0, &ck));
+    ck_assert(ck.ok);
+    /* a slot 2^-1060 km: scaled, it rounds */
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0x1.8p-1060), 100.0, 10.0, 1000.0, 10.0, &ck));
+    ck_assert(!ck.ok && !ck.decided);
+    /* a component of w 2^-600 of the others: its square would underflow */
+    w[0].y = 0x1p-600;
+    ck_assert_ok(phf_verify_curvature(w, 10.0, &ck));
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_CURVATURE);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 10.0, 1000.0, 10.0, &ck));
+    ck_assert(!ck.ok && !ck.decided);
+    ck_assert_ok(phf_verify_uav_extrema(w, phf_v2(0.0, 0.1), 100.0, 1e-6, &e));
+    ck_assert(!e.converged && e.speed_hi_cert >= 1e300 && e.turn_rate_cert >= 1e300 && e.speed_lo_cert <= 0.0);
+    w[0].y = 0.0;
+    /* a curvature limit that is subnormal */
+    ck_assert_ok(phf_verify_curvature(w, 0x1p-1070, &ck));
+    ck_assert(!ck.ok && !ck.decided);
+    /* v_f and speed_min whose squares would leave the normal range (0
+     * would ask a looser question) are refused; upper limits whose squares
+     * or scaled values would, ask a stricter one */
+    ck_assert_status(phf_verify_uav(w, phf_v2(0.0, 0.1), 1e-160, 0.0, 1000.0, 10.0, &ck), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 1e-160, 1000.0, 10.0, &ck), PHF_E_BAD_ARG);
+    ck_assert_status(phf_verify_uav_extrema(w, phf_v2(0.0, 0.1), 1e160, 1e-6, &e), PHF_E_BAD_ARG);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 10.0, 1e200, 1e300, &ck));
+    ck_assert(ck.ok);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 0.0, 1e-200, 10.0, &ck));
+    ck_assert(!ck.ok && ck.which == PHF_CONSTRAINT_SPEED_MAX && ck.decided);
+    ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 10.0, 1000.0, 1e-310, &ck));
+    ck_assert(!ck.ok && ck.which == PHF_CONSTRAINT_TURN_RATE);
+}
+END_TEST
+
 /* ---- Near-cusps: rounding far beyond any slack --------------------------- */
 
 /* Adversarial near-cusps: w passes within eps (1e-2 .. 1e-6) of 0 inside
@@ -505,6 +696,9 @@ static Suite *make_suite(void)
     tcase_add_loop_test(tc, verdicts_refuse_limits_below_attained_values, 0,
                         (int)(sizeof paper_cases / sizeof paper_cases[0]));
     tcase_add_test(tc, zero_speed_min_is_never_broken);
+    tcase_add_test(tc, verdicts_and_extrema_are_the_same_at_every_scale);
+    tcase_add_test(tc, tiny_and_huge_segments_are_decided);
+    tcase_add_test(tc, what_could_underflow_is_not_proven);
     tcase_add_test(tc, near_cusp_limits_below_attained_values_are_refused);
     tcase_add_test(tc, near_cusp_extrema_enclose_exact_values);
     tcase_add_test(tc, extrema_bad_inputs);

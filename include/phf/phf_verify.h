@@ -38,12 +38,36 @@
  * extrema stay unbounded, never a wrong yes.
  * (With the slack as the only allowance, such near-cusps passed limits
  * even 1e-3 below attained values; tests/test_verify.c checks them.)
+ * Every scale: the questions (and phf_verify_eval) work on the segment
+ * scaled by a power of two c to unit size (the largest component of c w
+ * in [1, 2); c = 1 when w's is within 2^-8 .. 2^8, segments of ~1e-5 ..
+ * 1e5 km): lengths and the slot scale by c^2, curvature, turn rate and
+ * their limits by 1 / c^2, speeds not at all.  That is exact, so the
+ * verdicts, t, values and extrema are those of the given doubles, the
+ * same bit for bit at every scale 2^2k outside that window.  (Unscaled,
+ * sigma^2 D ~ |w|^12 left the doubles for segments below ~1e-50 km or
+ * beyond ~1e50 km: wrong yeses, PHF_E_NONFINITE for finite input.)  The
+ * domain that is left:
+ *  - v_f, and speed_min when > 0, within 2^-500 .. 2^500 m/s (their
+ *    squares are normal numbers), else PHF_E_BAD_ARG;
+ *  - where a product could still underflow after the scaling (a part of
+ *    w below ~2^-495 of its largest component, a slot below ~2^-495 of
+ *    the segment's size or one that rounds when scaled, a curvature or
+ *    turn-rate limit whose scaled value is subnormal) the rounding bound
+ *    does not hold: the verdict is "not proven" (decided 0), never yes;
+ *  - an upper limit too large for the scaled question (kappa_max = 1e300
+ *    on a long segment) is asked as the largest that fits: stricter, so a
+ *    yes still holds;
+ *  - an overflow that remains returns PHF_E_NONFINITE: a slot beyond
+ *    ~1e150 times the segment's size, v_f^2 D beyond the doubles (v_f
+ *    near the top of its range).
  * Assumed: IEEE-754 arithmetic rounding to nearest without extended
- * precision (a fused multiply-add only removes roundings), and no
- * intermediate result in the subnormal range, which inputs of the
- * magnitudes of km-scale segments, slots and limits are hundreds of
- * orders of magnitude away from.  A case the bounded search cannot
- * decide is reported as a violation (never the other way round).
+ * precision (a fused multiply-add only removes roundings); and that in
+ * phf_bpoly_max's subdivision of a question polynomial, whose
+ * coefficients may cancel to any size, an underflow (at most ~2^-1069
+ * on a bound) does not matter: it could only for a limit met to within
+ * that at unit size.  A case the bounded search cannot decide is
+ * reported as a violation (never the other way round).
  */
 #ifndef PHF_VERIFY_H
 #define PHF_VERIFY_H
