@@ -709,7 +709,9 @@ phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v
     out->speed_hi_cert = cert[EXT_SPEED_HI];
     out->t_speed_hi = t_att[EXT_SPEED_HI];
     out->speed_lo = -att[EXT_SPEED_LO];
-    out->speed_lo_cert = cert[EXT_SPEED_LO] >= EXT_UNBOUNDED ? PHF_R(0.0) : -cert[EXT_SPEED_LO];
+    /* speed >= 0 holds: a proof that reached only a negative bound (the
+     * trivial questions at lim <= 0) is no better than 0 */
+    out->speed_lo_cert = cert[EXT_SPEED_LO] >= EXT_UNBOUNDED ? PHF_R(0.0) : phf_max(PHF_R(0.0), -cert[EXT_SPEED_LO]);
     out->t_speed_lo = t_att[EXT_SPEED_LO];
     out->turn_rate = att[EXT_TURN];
     out->turn_rate_cert = cert[EXT_TURN];

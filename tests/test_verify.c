@@ -553,7 +553,8 @@ START_TEST(what_could_underflow_is_not_proven)
     ck_assert_ok(phf_verify_uav(w, phf_v2(0.0, 0.1), 100.0, 10.0, 1000.0, 10.0, &ck));
     ck_assert(!ck.ok && !ck.decided);
     ck_assert_ok(phf_verify_uav_extrema(w, phf_v2(0.0, 0.1), 100.0, 1e-6, &e));
-    ck_assert(!e.converged && e.speed_hi_cert >= 1e300 && e.turn_rate_cert >= 1e300 && e.speed_lo_cert <= 0.0);
+    ck_assert(!e.converged && e.speed_hi_cert >= 1e300 && e.turn_rate_cert >= 1e300);
+    ck_assert_msg(e.speed_lo_cert == 0.0, "speed_lo_cert %g", e.speed_lo_cert);   /* not a negative bound */
     w[0].y = 0.0;
     /* a curvature limit that is subnormal */
     ck_assert_ok(phf_verify_curvature(w, 0x1p-1070, &ck));
