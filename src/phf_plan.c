@@ -704,7 +704,7 @@ static void verify_segment(const phf_scenario *sc, phf_real kappa_max, int k, ph
         /* A status here leaves all three of the UAV's limits unproven; it is
          * reported under the first that phf_verify_uav decides. */
         if (phf_verify_uav(seg->w, f->slot[u], f->speed, l->speed_min, l->speed_max, l->turn_rate_max, &ck) != PHF_OK)
-            check_failed(&ck, PHF_CONSTRAINT_SPEED_MAX, l->speed_max);
+            check_failed(&ck, ck.which, ck.limit);
         if (!ck.ok) violation_at(res, ck.which, k, u, -1, ck.t, ck.value, ck.limit, ck.decided);
     }
 }

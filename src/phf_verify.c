@@ -250,6 +250,25 @@ static NOINLINE phf_status build_polys(const phf_vec2 w[3], int mode, built *sig
     return sigma2 ? b_mul(mode, sigma, sigma, sigma2) : PHF_OK;
 }
 
+/* The slot (km) of the segment scaled to unit size: times c^2, c =
+ * unit_scale(w). */
+static NOINLINE phf_vec2 scaled_slot(const phf_vec2 w[3], phf_vec2 slot)
+{
+    phf_real c = unit_scale(w);
+    phf_vec2 r;
+    r.x = slot.x * c * c;
+    r.y = slot.y * c * c;
+    return r;
+}
+
+/* Is scaled_slot not exact? */
+static NOINLINE int slot_rounds(const phf_vec2 w[3], phf_vec2 slot)
+{
+    phf_real c = unit_scale(w);
+    phf_vec2 r = scaled_slot(w, slot);
+    return differs(r.x / c / c, slot.x) || differs(r.y / c / c, slot.y);
+}
+
 /* The curvature question's polynomials: N into n, sigma^2 into s2. */
 static NOINLINE phf_status curvature_polys(const phf_vec2 w[3], int mode, built *n, built *s2)
 {
@@ -257,26 +276,32 @@ static NOINLINE phf_status curvature_polys(const phf_vec2 w[3], int mode, built 
     return build_polys(w, mode, &sigma, n, s2);
 }
 
-/* d = D = (sigma^2 - N y)^2 + (N x)^2 and s4 = sigma^4 (slot scaled). */
+/* d = D = (sigma^2 - N y)^2 + (N x)^2 and s4 = sigma^4, the slot scaled
+ * with the segment (D marked when that rounds: the turn rate's
+ * polynomials, made from D, inherit it). */
 static NOINLINE phf_status speed_polys(const phf_vec2 w[3], phf_vec2 slot, int mode, built *d, built *s4)
 {
     built n, sigma2, x, y;   /* x holds sigma until it is no longer needed */
     phf_status st;
+    int inexact = mode == ABS && slot_rounds(w, slot);
+    slot = scaled_slot(w, slot);
     if ((st = build_polys(w, mode, &x, &n, &sigma2)) != PHF_OK) return st;
     if ((st = b_lincomb(mode, PHF_R(1.0), &sigma2, -slot.y, &n, &x)) != PHF_OK) return st;
     if ((st = b_mul(mode, &x, &x, &y)) != PHF_OK) return st;                  /* (sigma^2 - N y)^2 */
     if ((st = b_lincomb(mode, slot.x, &n, PHF_R(0.0), &n, &x)) != PHF_OK) return st;   /* N x */
     if ((st = b_mul(mode, &x, &x, s4)) != PHF_OK) return st;                  /* (N x)^2 */
     if ((st = b_lincomb(mode, PHF_R(1.0), &y, PHF_R(1.0), s4, d)) != PHF_OK) return st;
+    if (inexact) d->tiny = 1;
     return b_mul(mode, &sigma2, &sigma2, s4);
 }
 
 /* From d = D: lead = N D + x (N' sigma - 2 N sigma') sigma^2 into d, and
- * s2d = sigma^2 D (slot scaled). */
+ * s2d = sigma^2 D (the slot scaled with the segment). */
 static NOINLINE phf_status turn_polys(const phf_vec2 w[3], phf_vec2 slot, int mode, built *d, built *s2d)
 {
     built s, n, x, y;   /* s: sigma, then N D */
     phf_status st;
+    slot = scaled_slot(w, slot);
     if ((st = build_polys(w, mode, &s, &n, NULL)) != PHF_OK) return st;
     b_deriv(mode, &n, &x);                                                    /* N' */
     if ((st = b_mul(mode, &x, &s, &y)) != PHF_OK) return st;                  /* N' sigma */
@@ -343,18 +368,6 @@ static void enclose(int n, built *lo, built *hi)
     lo->tiny = hi->tiny;   /* (r may be subnormal: off by < 2^-1075, within the 8 spare units of g) */
 }
 
-/* The slot (km) of the segment scaled to unit size: times c^2, c =
- * unit_scale(w); *inexact set when that was not exact. */
-static NOINLINE phf_vec2 scaled_slot(const phf_vec2 w[3], phf_vec2 slot, int *inexact)
-{
-    phf_real c = unit_scale(w);
-    phf_vec2 r;
-    r.x = slot.x * c * c;
-    r.y = slot.y * c * c;
-    *inexact = differs(r.x / c / c, slot.x) || differs(r.y / c / c, slot.y);
-    return r;
-}
-
 /* A curvature or turn rate limit (1/km) of the segment scaled to unit size. */
 static NOINLINE phf_real scaled_limit(const phf_vec2 w[3], phf_real k)
 {
@@ -366,11 +379,9 @@ static NOINLINE phf_real scaled_limit(const phf_vec2 w[3], phf_real k)
 static NOINLINE phf_status family_enclosure(const phf_vec2 w[3], phf_vec2 slot, int family, enclosure *e)
 {
     phf_status st;
-    int n, inexact;
-    slot = scaled_slot(w, slot, &inexact);
+    int n;
     if ((st = family_polys(w, slot, family, VALUE, &e->a_lo, &e->b_lo)) != PHF_OK) return st;
     if ((st = family_polys(w, slot, family, ABS, &e->a_hi, &e->b_hi)) != PHF_OK) return st;
-    if (inexact) e->a_hi.tiny = 1;
     n = imax(e->a_lo.p.degree, e->b_lo.p.degree);
     enclose(n, &e->a_lo, &e->a_hi);
     enclose(n, &e->b_lo, &e->b_hi);
@@ -455,14 +466,16 @@ static void set_ok(phf_check *out)
     out->decided = 1;
 }
 
-/* Runs one verdict's sign question (REL_SLACK); on a violation fills out
- * and returns 1. */
-static int check_one(phf_real sa, phf_real sb, const enclosure *e, phf_constraint which, phf_check *out,
-                     phf_status *st)
+/* Runs one verdict's sign question (REL_SLACK): 0 when it is proven, 1
+ * on a violation (out filled), or the status (< 0) the question
+ * returned. */
+static int check_one(phf_real sa, phf_real sb, const enclosure *e, phf_constraint which, phf_check *out)
 {
     phf_real t = PHF_R(0.0);
-    int r = sign_question(sa, sb, e, REL_SLACK, &t, st);
-    if (r == 0 || r == -2) return r == -2;
+    phf_status st;
+    int r = sign_question(sa, sb, e, REL_SLACK, &t, &st);
+    if (r == -2) return (int)st;
+    if (r == 0) return 0;
     set_broken(out, which, t, r == 1);
     return 1;
 }
@@ -477,8 +490,7 @@ static NOINLINE phf_status eval_at(const phf_vec2 w[3], phf_vec2 slot, phf_real 
     phf_bpoly deriv;
     phf_real s, n, sd, nd, d, a, b, c = unit_scale(w);
     phf_status st;
-    int inexact;   /* not certified here: the nearest scaled slot is as good as any */
-    slot = scaled_slot(w, slot, &inexact);
+    slot = scaled_slot(w, slot);   /* not certified here: the nearest scaled slot is as good as any */
     if ((st = build_polys(w, VALUE, &sigma, &np, NULL)) != PHF_OK) return st;
     s = phf_bpoly_eval(&sigma.p, t);
     n = phf_bpoly_eval(&np.p, t);
@@ -525,22 +537,38 @@ static void report_value(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_c
         out->decided = 0;
 }
 
+/* A status: out (if any) says what could not be proven, the constraint
+ * whose question failed, undecided (phf_verify.h). */
+static NOINLINE phf_status failed(phf_check *out, phf_status st, phf_constraint which, phf_real limit)
+{
+    if (out) {
+        set_broken(out, which, PHF_R(0.0), 0);
+        out->value = PHF_R(0.0);
+        out->limit = limit;
+    }
+    return st;
+}
+
 phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max, phf_check *out)
 {
     enclosure e;   /* N and sigma^2 */
     phf_vec2 centre = { PHF_R(0.0), PHF_R(0.0) };
     phf_real k;
     phf_status st;
-    if (!w || !out) return PHF_E_NULL;
-    if (!w_is_valid(w) || !phf_isfinite(kappa_max)) return PHF_E_NONFINITE;
-    if (!(kappa_max >= PHF_R(0.0))) return PHF_E_BAD_ARG;
-    if ((st = family_enclosure(w, centre, FAMILY_CURVATURE, &e)) != PHF_OK) return st;
+    int r;
+    if (!w || !out) return failed(out, PHF_E_NULL, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if (!phf_isfinite(kappa_max) || !w_is_valid(w))
+        return failed(out, PHF_E_NONFINITE, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if (!(kappa_max >= PHF_R(0.0))) return failed(out, PHF_E_BAD_ARG, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if ((st = family_enclosure(w, centre, FAMILY_CURVATURE, &e)) != PHF_OK)
+        return failed(out, st, PHF_CONSTRAINT_CURVATURE, kappa_max);
     set_ok(out);
     /* |N| <= k sigma^2, k = kappa_max of the scaled segment */
     k = scaled_limit(w, kappa_max);
-    if (check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out, &st) ||
-        check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out, &st)) {
-        if (st != PHF_OK) return st;
+    if ((r = check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out)) == 0)
+        r = check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_CURVATURE, out);
+    if (r < 0) return failed(out, (phf_status)r, PHF_CONSTRAINT_CURVATURE, kappa_max);
+    if (r) {
         out->limit = kappa_max;
         report_value(w, centre, PHF_R(1.0), out);
     }
@@ -552,36 +580,36 @@ phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_
 {
     enclosure e;   /* D and sigma^4, then the turn-rate lead and sigma^2 D */
     phf_real k;
-    phf_status st = PHF_OK;
-    if (!w || !out) return PHF_E_NULL;
-    if (!w_is_valid(w) || !phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(speed_min) ||
-        !phf_isfinite(speed_max) || !phf_isfinite(turn_rate_max))
-        return PHF_E_NONFINITE;
+    phf_status st;
+    int r;
+    if (!w || !out) return failed(out, PHF_E_NULL, PHF_CONSTRAINT_SPEED_MAX, speed_max);
+    if (!phf_v2_isfinite(slot) || !phf_isfinite(v_f) || !phf_isfinite(speed_min) || !phf_isfinite(speed_max) ||
+        !phf_isfinite(turn_rate_max) || !w_is_valid(w))
+        return failed(out, PHF_E_NONFINITE, PHF_CONSTRAINT_SPEED_MAX, speed_max);
     if (!in_range(v_f) || !(speed_min >= PHF_R(0.0)) || (speed_min > PHF_R(0.0) && !in_range(speed_min)) ||
         !(speed_max > speed_min) || !(turn_rate_max > PHF_R(0.0)))
-        return PHF_E_BAD_ARG;
-    if ((st = family_enclosure(w, slot, FAMILY_SPEED, &e)) != PHF_OK) return st;
+        return failed(out, PHF_E_BAD_ARG, PHF_CONSTRAINT_SPEED_MAX, speed_max);
+    if ((st = family_enclosure(w, slot, FAMILY_SPEED, &e)) != PHF_OK)
+        return failed(out, st, PHF_CONSTRAINT_SPEED_MAX, speed_max);
     set_ok(out);
 
     /* Speeds: V_f^2 D <= V_max^2 sigma^4 and V_min^2 sigma^4 <= V_f^2 D. */
-    if (check_one(v_f * v_f, -speed_max * speed_max, &e, PHF_CONSTRAINT_SPEED_MAX, out, &st)) {
-        if (st != PHF_OK) return st;
+    if ((r = check_one(v_f * v_f, -speed_max * speed_max, &e, PHF_CONSTRAINT_SPEED_MAX, out)) != 0) {
+        if (r < 0) return failed(out, (phf_status)r, PHF_CONSTRAINT_SPEED_MAX, speed_max);
         out->limit = speed_max;
     } else if (speed_min > PHF_R(0.0) &&   /* speed >= 0 holds: no question (a computed sigma^4 may dip below 0) */
-               check_one(-v_f * v_f, speed_min * speed_min, &e, PHF_CONSTRAINT_SPEED_MIN, out, &st)) {
-        if (st != PHF_OK) return st;
+               (r = check_one(-v_f * v_f, speed_min * speed_min, &e, PHF_CONSTRAINT_SPEED_MIN, out)) != 0) {
+        if (r < 0) return failed(out, (phf_status)r, PHF_CONSTRAINT_SPEED_MIN, speed_min);
         out->limit = speed_min;
     } else {
         /* Turn rate: +-(N D + x (N' sigma - 2 N sigma') sigma^2) <= k sigma^2 D,
          * k = 1000 omega_max / V_f in 1/km, of the scaled segment. */
-        if (st != PHF_OK) return st;
         k = scaled_limit(w, PHF_R(1000.0) * turn_rate_max / v_f);
-        if ((st = family_enclosure(w, slot, FAMILY_TURN, &e)) != PHF_OK) return st;
-        if (check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out, &st) ||
-            check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out, &st)) {
-            if (st != PHF_OK) return st;
-            out->limit = turn_rate_max;
-        }
+        if ((r = family_enclosure(w, slot, FAMILY_TURN, &e)) == PHF_OK &&
+            (r = check_one(PHF_R(1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out)) == 0)
+            r = check_one(PHF_R(-1.0), -k, &e, PHF_CONSTRAINT_TURN_RATE, out);
+        if (r < 0) return failed(out, (phf_status)r, PHF_CONSTRAINT_TURN_RATE, turn_rate_max);
+        if (r) out->limit = turn_rate_max;
     }
     if (!out->ok) report_value(w, slot, v_f, out);
     return PHF_OK;

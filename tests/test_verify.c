@@ -574,6 +574,44 @@ START_TEST(what_could_underflow_is_not_proven)
 }
 END_TEST
 
+/* A status says which question could not be answered: ok 0, decided 0,
+ * t and value 0, the constraint and its limit (phf_verify.h).  A UAV
+ * 2^500 segment sizes ahead, the centre at 1e-140 m/s: the speed
+ * questions fit in doubles, the turn rate's sigma^2 D does not; 2^510
+ * ahead, D itself overflows, in the first (speed) question.  An argument
+ * error is reported under the first constraint the function asks. */
+START_TEST(a_status_says_which_question_failed)
+{
+    phf_ph5 quarter;
+    phf_vec2 bad[3];
+    phf_check ck;
+    ck_assert_ok(phf_ph5_hermite(phf_v2(0.0, 0.0), 0.0, 1.5, phf_v2(1.0, 1.0), PHF_HALF_PI, 1.5, &quarter));
+    ck_assert_ok(phf_verify_uav(quarter.w, phf_v2(0x1p496, 0.0), 1e-140, 0.0, 1e300, 1e-100, &ck));
+    ck_assert(ck.ok);
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_uav(quarter.w, phf_v2(0x1p500, 0.0), 1e-140, 0.0, 1e300, 1e-100, &ck), PHF_E_NONFINITE);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_TURN_RATE && ck.limit == 1e-100);
+    ck_assert(ck.t == 0.0 && ck.value == 0.0);
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_uav(quarter.w, phf_v2(0x1p510, 0.0), 1e-140, 0.0, 1e300, 1e-100, &ck), PHF_E_NONFINITE);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_SPEED_MAX && ck.limit == 1e300);
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_uav(quarter.w, phf_v2(NAN, 0.0), 100.0, 80.0, 125.0, 0.1, &ck), PHF_E_NONFINITE);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_SPEED_MAX && ck.limit == 125.0);
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_uav(NULL, phf_v2(0.0, 0.0), 100.0, 80.0, 125.0, 0.1, &ck), PHF_E_NULL);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_SPEED_MAX);
+    memcpy(bad, quarter.w, sizeof bad);
+    bad[1].x = INFINITY;
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_curvature(bad, 0.45, &ck), PHF_E_NONFINITE);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_CURVATURE && ck.limit == 0.45);
+    memset(&ck, 0x55, sizeof ck);
+    ck_assert_status(phf_verify_curvature(quarter.w, -1.0, &ck), PHF_E_BAD_ARG);
+    ck_assert(!ck.ok && !ck.decided && ck.which == PHF_CONSTRAINT_CURVATURE && ck.t == 0.0 && ck.value == 0.0);
+}
+END_TEST
+
 /* ---- Near-cusps: rounding far beyond any slack --------------------------- */
 
 /* Adversarial near-cusps: w passes within eps (1e-2 .. 1e-6) of 0 inside
@@ -700,6 +738,7 @@ static Suite *make_suite(void)
     tcase_add_test(tc, verdicts_and_extrema_are_the_same_at_every_scale);
     tcase_add_test(tc, tiny_and_huge_segments_are_decided);
     tcase_add_test(tc, what_could_underflow_is_not_proven);
+    tcase_add_test(tc, a_status_says_which_question_failed);
     tcase_add_test(tc, near_cusp_limits_below_attained_values_are_refused);
     tcase_add_test(tc, near_cusp_extrema_enclose_exact_values);
     tcase_add_test(tc, extrema_bad_inputs);

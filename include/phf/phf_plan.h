@@ -145,12 +145,12 @@ typedef struct phf_joint {
  * `segment`).  decided = 0: the certified check could not prove it within
  * its work limit (a PHF_VERDICT_UNDECIDED clearance or area verdict, a
  * phf_check with decided = 0; value and t are then the worst point the
- * check saw), or the check itself returned a status (a segment whose
- * numbers leave its range, e.g. lengths ~1e100 km: value and t 0); a UAV
- * check (phf_verify_uav) that returns a status leaves all three of the
- * UAV's limits unproven and is reported as PHF_CONSTRAINT_SPEED_MAX, the
- * first it decides, with limit speed_max.  Either way the plan is not
- * feasible. */
+ * check saw), or the check itself returned a status (numbers outside
+ * its domain, phf_verify.h: value and t 0), reported under the
+ * constraint whose question failed, with its limit (phf_check on a
+ * status; PHF_CONSTRAINT_SPEED_MAX for a UAV check whose arguments it
+ * refuses, e.g. a formation speed below 2^-500 m/s).  Either way the
+ * plan is not feasible. */
 typedef struct phf_plan_violation {
     phf_constraint which;         /* PHF_CONSTRAINT_NONE when the plan is feasible */
     int segment;                  /* segment index, -1 if not about a segment */

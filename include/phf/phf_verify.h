@@ -91,7 +91,14 @@ typedef enum phf_constraint {
 /* Short English name of a constraint ("turn rate"); never NULL. */
 PHF_API const char *phf_constraint_str(phf_constraint c);
 
-/* The outcome of one certified check on one segment. */
+/* The outcome of one certified check on one segment.  When the check
+ * returns a status other than PHF_OK (and out is not NULL), out says what
+ * could not be proven: ok = 0, decided = 0, t = value = 0, which = the
+ * constraint whose question failed and limit = its limit as given; for
+ * an argument error, the first constraint the function asks
+ * (PHF_CONSTRAINT_CURVATURE, PHF_CONSTRAINT_SPEED_MAX).  phf_verify_uav
+ * asks maximum speed, minimum speed, turn rate in that order: a status in
+ * one leaves those after it unasked, those before it proven. */
 typedef struct phf_check {
     int ok;                 /* 1: proven within the limit over the whole segment */
     phf_constraint which;   /* the first constraint found broken (NONE when ok) */
