@@ -43,8 +43,10 @@
  * in [1, 2); c = 1 when w's is within 2^-8 .. 2^8, segments of ~1e-5 ..
  * 1e5 km): lengths and the slot scale by c^2, curvature, turn rate and
  * their limits by 1 / c^2, speeds not at all.  That is exact, so the
- * verdicts, t, values and extrema are those of the given doubles, the
- * same bit for bit at every scale 2^2k outside that window.  (Unscaled,
+ * verdicts, t and values are those of the given doubles, the same
+ * (scaled) bit for bit for the segment at every scale 2^2k, and so are
+ * the extrema outside that window (inside it their turn rate's absolute
+ * tolerance, 1e-12 rad/s, does not scale with the segment).  (Unscaled,
  * sigma^2 D ~ |w|^12 left the doubles for segments below ~1e-50 km or
  * beyond ~1e50 km: wrong yeses, PHF_E_NONFINITE for finite input.)  The
  * domain that is left:
@@ -145,8 +147,9 @@ PHF_API PHF_WARN_UNUSED phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2
  *     turn_rate <= max |turn rate| <= turn_rate_cert.
  * When converged is 1 each outer end is within rel_tol of its inner end
  * (|outer - inner| <= rel_tol |inner| + 1e-12, the absolute part in m/s or
- * rad/s, for quantities that are ~0): the true extreme is then known to
- * that tolerance.  The proofs are those of phf_verify_uav without its
+ * rad/s, for quantities that are ~0; for the turn rate, rad/s of the
+ * segment scaled to unit size, above: 1e-12 c^2 rad/s): the true extreme
+ * is then known to that tolerance.  The proofs are those of phf_verify_uav without its
  * slack, rigorous as above.  Units: m/s and rad/s. */
 typedef struct phf_uav_extrema {
     phf_real speed_lo_cert;   /* certified: speed >= this on the whole segment */
