@@ -5,14 +5,14 @@
  * For a PH curve with hodograph r'(t) = w(t)^2 (w a complex quadratic in
  * Bernstein form, coefficients w[0..2], sqrt(km)), write
  *     sigma(t) = |w|^2                     parametric speed, km, degree 4
- *     N(t)     = 2 Im(conj(w) w')          km, degree 3 (really 2)
- *     kappa    = N / sigma^2               curvature, 1/km
- *     D(t)     = (sigma^2 - N y)^2 + (N x)^2
+ *     N(t)     = Im(conj(w) w')            km, degree 2 (phf_ph.h's N, Farouki's)
+ *     kappa    = 2N / sigma^2              curvature, 1/km
+ *     D(t)     = (sigma^2 - 2N y)^2 + (2N x)^2
  * For the UAV in slot (x, y) (km, formation frame: x forward, y left) with
  * the centre at constant speed V_f (m/s), Q = D / sigma^4 and
  *     speed     = V_f sqrt(Q)                                      m/s
  *     turn rate = V_f/1000 (kappa + x kappa'/Q)
- *               = V_f/1000 (N/sigma^2 + x (N' sigma - 2 N sigma') / D)   rad/s
+ *               = V_f/1000 (2N/sigma^2 + x (2N' sigma - 4N sigma') / D)   rad/s
  * (kappa' = dkappa/ds; the paper's approximation drops the second term).
  * Each limit therefore is "a polynomial of degree <= 24 is <= 0 on [0, 1]",
  * which phf_bpoly_max decides with certified bounds -- no sampling.
@@ -38,12 +38,38 @@
  * extrema stay unbounded, never a wrong yes.
  * (With the slack as the only allowance, such near-cusps passed limits
  * even 1e-3 below attained values; tests/test_verify.c checks them.)
+ * Every scale: the questions (and phf_verify_eval) work on the segment
+ * scaled by a power of two c to unit size (the largest component of c w
+ * in [1, 2); c = 1 when w's is within 2^-8 .. 2^8, segments of ~1e-5 ..
+ * 1e5 km): lengths and the slot scale by c^2, curvature, turn rate and
+ * their limits by 1 / c^2, speeds not at all.  That is exact, so the
+ * verdicts, t and values are those of the given doubles, the same
+ * (scaled) bit for bit for the segment at every scale 2^2k, and so are
+ * the extrema outside that window (inside it their turn rate's absolute
+ * tolerance, 1e-12 rad/s, does not scale with the segment).  (Unscaled,
+ * sigma^2 D ~ |w|^12 left the doubles for segments below ~1e-50 km or
+ * beyond ~1e50 km: wrong yeses, PHF_E_NONFINITE for finite input.)  The
+ * domain that is left:
+ *  - v_f, and speed_min when > 0, within 2^-500 .. 2^500 m/s (their
+ *    squares are normal numbers), else PHF_E_BAD_ARG;
+ *  - where a product could still underflow after the scaling (a part of
+ *    w below ~2^-495 of its largest component, a slot below ~2^-495 of
+ *    the segment's size or one that rounds when scaled, a curvature or
+ *    turn-rate limit whose scaled value is subnormal) the rounding bound
+ *    does not hold: the verdict is "not proven" (decided 0), never yes;
+ *  - an upper limit too large for the scaled question (kappa_max = 1e300
+ *    on a long segment) is asked as the largest that fits: stricter, so a
+ *    yes still holds;
+ *  - an overflow that remains returns PHF_E_NONFINITE: a slot beyond
+ *    ~1e150 times the segment's size, v_f^2 D beyond the doubles (v_f
+ *    near the top of its range).
  * Assumed: IEEE-754 arithmetic rounding to nearest without extended
- * precision (a fused multiply-add only removes roundings), and no
- * intermediate result in the subnormal range, which inputs of the
- * magnitudes of km-scale segments, slots and limits are hundreds of
- * orders of magnitude away from.  A case the bounded search cannot
- * decide is reported as a violation (never the other way round).
+ * precision (a fused multiply-add only removes roundings); and that in
+ * phf_bpoly_max's subdivision of a question polynomial, whose
+ * coefficients may cancel to any size, an underflow (at most ~2^-1069
+ * on a bound) does not matter: it could only for a limit met to within
+ * that at unit size.  A case the bounded search cannot decide is
+ * reported as a violation (never the other way round).
  */
 #ifndef PHF_VERIFY_H
 #define PHF_VERIFY_H
@@ -67,7 +93,14 @@ typedef enum phf_constraint {
 /* Short English name of a constraint ("turn rate"); never NULL. */
 PHF_API const char *phf_constraint_str(phf_constraint c);
 
-/* The outcome of one certified check on one segment. */
+/* The outcome of one certified check on one segment.  When the check
+ * returns a status other than PHF_OK (and out is not NULL), out says what
+ * could not be proven: ok = 0, decided = 0, t = value = 0, which = the
+ * constraint whose question failed and limit = its limit as given; for
+ * an argument error, the first constraint the function asks
+ * (PHF_CONSTRAINT_CURVATURE, PHF_CONSTRAINT_SPEED_MAX).  phf_verify_uav
+ * asks maximum speed, minimum speed, turn rate in that order: a status in
+ * one leaves those after it unasked, those before it proven. */
 typedef struct phf_check {
     int ok;                 /* 1: proven within the limit over the whole segment */
     phf_constraint which;   /* the first constraint found broken (NONE when ok) */
@@ -83,21 +116,25 @@ typedef struct phf_check {
 PHF_API size_t phf_sizeof_check(void);
 
 /* |kappa(t)| <= kappa_max (1/km) for every t in [0, 1]. */
-PHF_API phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max,
-                                        phf_check *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_curvature(const phf_vec2 w[3], phf_real kappa_max,
+                                                        phf_check *out);
 
 /* The UAV in slot (x, y) km keeps speed_min <= speed <= speed_max (m/s) and
  * |turn rate| <= turn_rate_max (rad/s) along the whole segment when the
  * centre flies it at speed v_f (m/s). */
-PHF_API phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
-                                  phf_real speed_min, phf_real speed_max, phf_real turn_rate_max,
-                                  phf_check *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_uav(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
+                                                  phf_real speed_min, phf_real speed_max,
+                                                  phf_real turn_rate_max, phf_check *out);
 
-/* The same quantities evaluated at one parameter t, from the same formulas
- * (for reports and tests): curvature 1/km, the UAV's speed m/s and turn
- * rate rad/s.  Any output pointer may be NULL. */
-PHF_API phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f, phf_real t,
-                                   phf_real *kappa, phf_real *speed, phf_real *turn_rate) PHF_WARN_UNUSED;
+/* The same quantities evaluated at one parameter t in [0, 1], from the
+ * same formulas (for reports and tests): curvature 1/km, the UAV's speed
+ * m/s and turn rate rad/s, the centre at v_f > 0 m/s.  Any output pointer
+ * may be NULL.  PHF_E_NONFINITE for a NaN or Inf input, PHF_E_BAD_ARG for
+ * t outside [0, 1] or v_f <= 0, PHF_E_DEGENERATE where sigma (or, for the
+ * turn rate, D) is 0 at t. */
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
+                                                   phf_real t, phf_real *kappa, phf_real *speed,
+                                                   phf_real *turn_rate);
 
 /* Certified extremes of one UAV's speed and |turn rate| over a segment
  * (phf_verify_uav_extrema).  Each quantity is enclosed by an attained
@@ -110,8 +147,9 @@ PHF_API phf_status phf_verify_eval(const phf_vec2 w[3], phf_vec2 slot, phf_real 
  *     turn_rate <= max |turn rate| <= turn_rate_cert.
  * When converged is 1 each outer end is within rel_tol of its inner end
  * (|outer - inner| <= rel_tol |inner| + 1e-12, the absolute part in m/s or
- * rad/s, for quantities that are ~0): the true extreme is then known to
- * that tolerance.  The proofs are those of phf_verify_uav without its
+ * rad/s, for quantities that are ~0; for the turn rate, rad/s of the
+ * segment scaled to unit size, above: 1e-12 c^2 rad/s): the true extreme
+ * is then known to that tolerance.  The proofs are those of phf_verify_uav without its
  * slack, rigorous as above.  Units: m/s and rad/s. */
 typedef struct phf_uav_extrema {
     phf_real speed_lo_cert;   /* certified: speed >= this on the whole segment */
@@ -134,8 +172,9 @@ typedef struct phf_uav_extrema {
  * hold as stated (an upper end no proof reached is 1e300, speed_lo_cert
  * 0: near an interior slow point of sigma, where the rounding bound
  * exceeds the quantities, that is the honest answer). */
-PHF_API phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot, phf_real v_f,
-                                          phf_real rel_tol, phf_uav_extrema *out) PHF_WARN_UNUSED;
+PHF_API PHF_WARN_UNUSED phf_status phf_verify_uav_extrema(const phf_vec2 w[3], phf_vec2 slot,
+                                                          phf_real v_f, phf_real rel_tol,
+                                                          phf_uav_extrema *out);
 
 /* sizeof(phf_uav_extrema), for bindings that mirror it. */
 PHF_API size_t phf_sizeof_uav_extrema(void);
