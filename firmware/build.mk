@@ -119,10 +119,10 @@ $(FW_DIR)/%.elf: $(FW_DIR)/startup.o $(FW_DIR)/%.arm.o $(BUILD)/arm/libphf.a $(F
 
 # ---- Footprint --------------------------------------------------------------
 
-$(FW_DIR)/ci/%.o: src/%.c $(HDRS) $(ARM_STAMP) | $(FW_DIR)/ci
+$(FW_DIR)/ci/%.o: src/%.c $(HDRS) $(wildcard src/*.h) $(ARM_STAMP) | $(FW_DIR)/ci
 	$(ARM_CC) $(CORE_FLAGS) $(ARM_FLAGS) -fcallgraph-info=su $(CPPFLAGS) -c $< -o $@
 
-$(FW_DIR)/os/%.o: src/%.c $(HDRS) $(ARM_STAMP) | $(FW_DIR)/os
+$(FW_DIR)/os/%.o: src/%.c $(HDRS) $(wildcard src/*.h) $(ARM_STAMP) | $(FW_DIR)/os
 	$(ARM_CC) $(filter-out $(OPT),$(CORE_FLAGS)) -Os $(ARM_FLAGS) -fcallgraph-info=su $(CPPFLAGS) -c $< -o $@
 
 $(FW_DIR)/os/libphf.a: $(FW_OS_OBJS)
