@@ -75,21 +75,15 @@ static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
 
 static phf_real point_rect_dist(phf_vec2 p, const phf_rect *r)
 {
-    phf_real dx = outside_gap(p.x, r->xmin, r->xmax), dy = outside_gap(p.y, r->ymin, r->ymax);
+    phf_real dx = phf_outside_gap(p.x, r->xmin, r->xmax), dy = phf_outside_gap(p.y, r->ymin, r->ymax);
     return phf_sqrt(dx * dx + dy * dy);
-}
-
-/* min(x - x0, x1 - x, y - y0, y1 - y): signed distance to the nearest side line. */
-static phf_real box_slack(phf_vec2 p, phf_real x0, phf_real y0, phf_real x1, phf_real y1)
-{
-    return phf_min(phf_min(p.x - x0, x1 - p.x), phf_min(p.y - y0, y1 - p.y));
 }
 
 static phf_real point_rect_sdist(phf_vec2 p, const phf_rect *r)
 {
     phf_real d = point_rect_dist(p, r);
     if (d > PHF_R(0.0)) return d;
-    return -box_slack(p, r->xmin, r->ymin, r->xmax, r->ymax);
+    return -phf_box_slack(p, r->xmin, r->ymin, r->xmax, r->ymax);
 }
 
 /* Distance from q to the segment a + t (b - a), t in [0, 1]; *t_out the foot. */
@@ -102,29 +96,6 @@ static phf_real point_segment_dist(phf_vec2 q, phf_vec2 a, phf_vec2 b, phf_real 
     return phf_v2_norm(phf_v2_sub(w, phf_v2_scale(d, t)));
 }
 
-/* Liang-Barsky: does the segment meet the closed rectangle?  *t_in: entry. */
-static int segment_meets_rect(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real *t_in)
-{
-    phf_real lo = PHF_R(0.0), hi = PHF_R(1.0);
-    phf_real o[2], d[2], mn[2], mx[2];
-    int k;
-    o[0] = a.x; o[1] = a.y; d[0] = b.x - a.x; d[1] = b.y - a.y;
-    mn[0] = r->xmin; mn[1] = r->ymin; mx[0] = r->xmax; mx[1] = r->ymax;
-    for (k = 0; k < 2; ++k) {
-        if (!(d[k] > PHF_R(0.0)) && !(d[k] < PHF_R(0.0))) {
-            if (o[k] < mn[k] || o[k] > mx[k]) return 0;
-        } else {
-            phf_real t1 = (mn[k] - o[k]) / d[k], t2 = (mx[k] - o[k]) / d[k];
-            if (t1 > t2) { phf_real s = t1; t1 = t2; t2 = s; }
-            lo = phf_max(lo, t1);
-            hi = phf_min(hi, t2);
-            if (lo > hi) return 0;
-        }
-    }
-    *t_in = lo;
-    return 1;
-}
-
 /* Exact segment-rectangle distance: 0 if they meet, else the least of the
  * endpoint-to-rectangle and corner-to-segment distances (two disjoint convex
  * polygons are closest at a vertex of one of them). *t_out: the witness. */
@@ -133,7 +104,7 @@ static phf_real segment_rect_dist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf
     phf_vec2 corner[4];
     phf_real best, d, t;
     int k;
-    if (segment_meets_rect(a, b, r, &t)) { *t_out = t; return PHF_R(0.0); }
+    if (phf_segment_meets_box(a, b, r->xmin, r->ymin, r->xmax, r->ymax, &t)) { *t_out = t; return PHF_R(0.0); }
     best = point_rect_dist(a, r); *t_out = PHF_R(0.0);
     d = point_rect_dist(b, r);
     if (d < best) { best = d; *t_out = PHF_R(1.0); }
@@ -254,18 +225,13 @@ phf_status phf_segment_clearance(const phf_threat_map *map, phf_vec2 a, phf_vec2
     return PHF_OK;
 }
 
-static phf_real area_slack(const phf_threat_map *map, phf_vec2 p)
-{
-    return box_slack(p, map->area[0], map->area[1], map->area[2], map->area[3]);
-}
-
 phf_status phf_point_area_slack(const phf_threat_map *map, phf_vec2 p, phf_real *slack)
 {
     phf_status st;
     if (!slack) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_v2_isfinite(p)) return PHF_E_NONFINITE;
-    *slack = area_slack(map, p);
+    *slack = phf_area_slack(map, p);
     return PHF_OK;
 }
 
@@ -277,8 +243,8 @@ phf_status phf_segment_in_area(const phf_threat_map *map, phf_vec2 a, phf_vec2 b
     if (!out) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_v2_isfinite(a) || !phf_v2_isfinite(b) || !phf_isfinite(margin)) return PHF_E_NONFINITE;
-    sa = area_slack(map, a);
-    sb = area_slack(map, b);
+    sa = phf_area_slack(map, a);
+    sb = phf_area_slack(map, b);
     check_init(out, sa);
     if (sb < sa) { out->lower = sb; out->upper = sb; out->t = PHF_R(1.0); }
     out->verdict = out->upper < margin ? PHF_VERDICT_VIOLATED : PHF_VERDICT_CLEAR;
@@ -330,11 +296,9 @@ static void bez_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf
     }
 }
 
-typedef struct aabb { phf_real x0, y0, x1, y1; } aabb;
-
-static aabb points_box(const phf_vec2 *p, int n)
+static phf_box points_box(const phf_vec2 *p, int n)
 {
-    aabb b;
+    phf_box b;
     int i;
     b.x0 = b.x1 = p[0].x;
     b.y0 = b.y1 = p[0].y;
@@ -345,18 +309,17 @@ static aabb points_box(const phf_vec2 *p, int n)
     return b;
 }
 
-static phf_real box_rect_dist(const aabb *b, const phf_rect *r)
+static phf_real box_rect_dist(const phf_box *b, const phf_rect *r)
 {
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
-    return phf_sqrt(gx * gx + gy * gy);
+    phf_vec2 g = phf_box_rect_gaps(b, r);
+    return phf_sqrt(g.x * g.x + g.y * g.y);
 }
 
 /* A lower bound of the signed distance to r over the box: the distance
  * when they are apart, else the largest of the four signed gaps
  * max(r.xmin - b.x1, b.x0 - r.xmax, ...) (<= 0), which bounds
  * g = max(xmin - x, x - xmax, ymin - y, y - ymax) <= signed distance. */
-static phf_real box_rect_sdist_lower(const aabb *b, const phf_rect *r)
+static phf_real box_rect_sdist_lower(const phf_box *b, const phf_rect *r)
 {
     phf_real d = box_rect_dist(b, r);
     if (d > PHF_R(0.0)) return d;
@@ -382,7 +345,7 @@ static phf_real allowance(const phf_vec2 *p, int n, const phf_real *extra, int n
 /* check_ctrl, points_box and the magnitude allowance() takes of the
  * points, in the one pass the screen makes per curve: the largest
  * |coordinate| is that of a side of the box, exactly. */
-static phf_status ctrl_box(const phf_vec2 *p, int n, aabb *b, phf_real *mag)
+static phf_status ctrl_box(const phf_vec2 *p, int n, phf_box *b, phf_real *mag)
 {
     int i;
     if (!p) return PHF_E_NULL;
@@ -404,7 +367,7 @@ enum { MEASURE_RECT = 0, MEASURE_AREA = 1 };
 
 static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
 {
-    if (kind == MEASURE_AREA) return box_slack(q, box->xmin, box->ymin, box->xmax, box->ymax);
+    if (kind == MEASURE_AREA) return phf_box_slack(q, box->xmin, box->ymin, box->xmax, box->ymax);
     return point_rect_sdist(q, box);
 }
 
@@ -431,10 +394,10 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
  * (the caller has it).  Rounding (a few ulps of the largest
  * coordinate, |u| = 1 to an ulp) is far inside the callers' allowance. */
 static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
-                              phf_real useless, const aabb *known)
+                              phf_real useless, const phf_box *known)
 {
     phf_real lb, cx = PHF_R(0.0), cy = PHF_R(0.0), vx, vy, len;
-    aabb b;
+    phf_box b;
     int i;
     if (kind == MEASURE_AREA) {
         lb = measure_point(kind, p[0], box);
@@ -598,7 +561,7 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
  * skips the separation bound where it cannot reach the thresholds (see
  * measure_lower: a bound below r - 3 slack neither settles a piece nor
  * makes it stuck).  ctrl_box is points_box(ctrl, n). */
-static int rect_search_clear(const phf_vec2 *ctrl, int n, const aabb *ctrl_box, const phf_rect *rc, phf_real r,
+static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *rc, phf_real r,
                              int max_depth, phf_real slack, int *pieces)
 {
     bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
@@ -654,7 +617,7 @@ static phf_real rect_allowance(const phf_rect *rc, phf_real curve_slack)
 
 /* The rectangle's lower bound from the control points' box, minus the
  * rounding allowance s. */
-static phf_real rect_box_lower(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real *s)
+static phf_real rect_box_lower(const phf_box *b, const phf_rect *rc, phf_real curve_slack, phf_real *s)
 {
     *s = rect_allowance(rc, curve_slack);
     return box_rect_sdist_lower(b, rc) - *s;
@@ -663,14 +626,13 @@ static phf_real rect_box_lower(const aabb *b, const phf_rect *rc, phf_real curve
 /* rect_box_lower(b, rc, curve_slack) >= r, decided without the square root
  * when one gap alone suffices: the rounded sqrt(gx^2 + gy^2) is never below
  * the larger gap (sqrt(fl(g * g)) = g, and rounding is monotone). */
-static int box_dismisses(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real r)
+static int box_dismisses(const phf_box *b, const phf_rect *rc, phf_real curve_slack, phf_real r)
 {
-    phf_real gx = phf_max(phf_max(rc->xmin - b->x1, b->x0 - rc->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(rc->ymin - b->y1, b->y0 - rc->ymax), PHF_R(0.0));
-    phf_real g = phf_max(gx, gy), s = rect_allowance(rc, curve_slack);
+    phf_vec2 gap = phf_box_rect_gaps(b, rc);
+    phf_real g = phf_max(gap.x, gap.y), s = rect_allowance(rc, curve_slack);
     if (g - s >= r) return 1;
     if (!(g > PHF_R(0.0))) return 0;          /* the boxes meet: the bound is <= 0 - s < r */
-    return phf_sqrt(gx * gx + gy * gy) - s >= r;
+    return phf_sqrt(gap.x * gap.x + gap.y * gap.y) - s >= r;
 }
 
 /* Clearance (decide = 1, r) or minimum distance (decide = 0, tol) over
@@ -689,7 +651,7 @@ static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int 
     /* open[]: one bit per rectangle the box does not dismiss (witnesses = 0). */
     unsigned open[(PHF_MAX_OBSTACLES + 31) / 32];
     phf_real slack = allowance(ctrl, n, NULL, 0), clear_at = decide ? r : PHF_GEOM_FAR, s, d;
-    aabb b = points_box(ctrl, n);
+    phf_box b = points_box(ctrl, n);
     int i, n_open = 0;
     check_init(out, PHF_GEOM_FAR);
     /* The curve's end points first: a witness (upper bound) for every
@@ -756,10 +718,10 @@ static void curve_in_area(const phf_threat_map *map, const phf_vec2 *ctrl, int n
                           phf_curve_check *out)
 {
     phf_rect area;
-    phf_real slack = allowance(ctrl, n, map->area, 4), v0 = area_slack(map, ctrl[0]), v1 = area_slack(map, ctrl[n - 1]);
+    phf_real slack = allowance(ctrl, n, map->area, 4), v0 = phf_area_slack(map, ctrl[0]), v1 = phf_area_slack(map, ctrl[n - 1]);
     phf_real lb = phf_min(v0, v1);
     int i;
-    for (i = 1; i < n - 1; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
+    for (i = 1; i < n - 1; ++i) lb = phf_min(lb, phf_area_slack(map, ctrl[i]));
     lb -= slack;
     if (lb >= margin) {
         check_init(out, v0);
@@ -805,7 +767,7 @@ typedef struct viol_acc {
     phf_real area_worst;
 } viol_acc;
 
-static void viol_begin(const phf_threat_map *map, const aabb *box, phf_real r, viol_acc *acc)
+static void viol_begin(const phf_threat_map *map, const phf_box *box, phf_real r, viol_acc *acc)
 {
     int i;
     acc->n_cand = 0;
@@ -818,16 +780,13 @@ static void viol_begin(const phf_threat_map *map, const aabb *box, phf_real r, v
 
 static void viol_vertex(const phf_threat_map *map, phf_vec2 p, phf_real margin, viol_acc *acc)
 {
-    acc->area_worst = phf_max(acc->area_worst, margin - area_slack(map, p));
+    acc->area_worst = phf_max(acc->area_worst, margin - phf_area_slack(map, p));
 }
 
 static void viol_edge(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real r, viol_acc *acc)
 {
-    phf_vec2 ab[2];
-    aabb e;
+    phf_box e = phf_box_of_2(a, b);
     int k;
-    ab[0] = a; ab[1] = b;
-    e = points_box(ab, 2);
     for (k = 0; k < acc->n_cand; ++k) {
         int j = acc->cand[k];
         phf_real t, pen;
@@ -861,7 +820,7 @@ phf_status phf_polyline_violation_trusted(const phf_threat_map *map, const phf_v
                                           phf_real margin, phf_violation *out)
 {
     viol_acc acc;
-    aabb box;
+    phf_box box;
     int i;
     phf_status st;
     if (!out) return PHF_E_NULL;
@@ -1001,10 +960,8 @@ static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, i
         viol_run run = stack[--top];
         int j1 = top > 0 ? stack[top - 1].j0 : n_chords, leaf = j1 - run.j0 == 1, open = 0;
         phf_vec2 b = top > 0 ? stack[top - 1].a : ctrl[n - 1];
-        phf_real h = (phf_real)(j1 - run.j0) * inv_n, gx, gy;
-        aabb box;
-        box.x0 = phf_min(run.a.x, b.x); box.x1 = phf_max(run.a.x, b.x);
-        box.y0 = phf_min(run.a.y, b.y); box.y1 = phf_max(run.a.y, b.y);
+        phf_real h = (phf_real)(j1 - run.j0) * inv_n;
+        phf_box box = phf_box_of_2(run.a, b);
         if (!leaf) {
             /* a single chord is measured itself; a longer run holds the arc */
             phf_real ex = bend.x * h * h, ey = bend.y * h * h;
@@ -1012,11 +969,11 @@ static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, i
         }
         for (k = 0; k < n_cand; ++k) {
             const phf_rect *rc;
+            phf_vec2 g;
             if (!(run.on[k / 32] & (1u << (k % 32)))) continue;
             rc = &map->rect[cand[k]];
-            gx = phf_max(phf_max(rc->xmin - box.x1, box.x0 - rc->xmax), PHF_R(0.0));
-            gy = phf_max(phf_max(rc->ymin - box.y1, box.y0 - rc->ymax), PHF_R(0.0));
-            if (gx * gx + gy * gy >= reach) { run.on[k / 32] &= ~(1u << (k % 32)); continue; }
+            g = phf_box_rect_gaps(&box, rc);
+            if (g.x * g.x + g.y * g.y >= reach) { run.on[k / 32] &= ~(1u << (k % 32)); continue; }
             open = 1;
             if (leaf) {
                 phf_real t, pen = r - segment_rect_sdist(run.a, b, rc, &t);
@@ -1024,12 +981,10 @@ static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, i
             }
         }
         if (run.area) {
-            phf_real lb = phf_min(phf_min(box.x0 - map->area[0], map->area[2] - box.x1),
-                                  phf_min(box.y0 - map->area[1], map->area[3] - box.y1));
-            if (lb >= area_floor) run.area = 0;
+            if (phf_box_area_slack(map, &box) >= area_floor) run.area = 0;
             else if (leaf)
                 out->area_worst = phf_max(out->area_worst,
-                                          phf_max(margin - area_slack(map, run.a), margin - area_slack(map, b)));
+                                          phf_max(margin - phf_area_slack(map, run.a), margin - phf_area_slack(map, b)));
             else open = 1;
         }
         if (leaf || !open) continue;
@@ -1051,7 +1006,7 @@ phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec
                                         phf_real margin, int n_chords, phf_violation *out)
 {
     unsigned cand[VIOL_WORDS];
-    aabb box;
+    phf_box box;
     phf_real lb;
     int i;
     phf_status st;
@@ -1065,8 +1020,8 @@ phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec
     for (i = 0; i < map->n_rects; ++i)
         if (box_rect_dist(&box, &map->rect[i]) <= r) cand[i / 32] |= 1u << (i % 32);
     /* The area slack is concave: the control points bound it over the curve. */
-    lb = area_slack(map, ctrl[0]);
-    for (i = 1; i < n_ctrl; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
+    lb = phf_area_slack(map, ctrl[0]);
+    for (i = 1; i < n_ctrl; ++i) lb = phf_min(lb, phf_area_slack(map, ctrl[i]));
     viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, lb - allowance(ctrl, n_ctrl, map->area, 4) < margin, cand, out);
     return PHF_OK;
 }
@@ -1097,7 +1052,7 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     unsigned cand[VIOL_WORDS];
     phf_curve_check cc;
     phf_real slack, mag;
-    aabb b;
+    phf_box b;
     const short *near = NULL;
     int i, k, pieces = 0, area_on = 0, any = 0, n_near = 0;
     phf_status st;
@@ -1120,8 +1075,7 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
         /* curve_in_area's first test from the box: the least slack of the
          * control points is that of the box's sides (rounding is
          * monotone), its allowance the points' and the area's magnitude. */
-        phf_real lb = phf_min(phf_min(b.x0 - map->area[0], map->area[2] - b.x1),
-                              phf_min(b.y0 - map->area[1], map->area[3] - b.y1));
+        phf_real lb = phf_box_area_slack(map, &b);
         phf_real area_mag = phf_max(phf_max(mag, phf_max(phf_fabs(map->area[0]), phf_fabs(map->area[1]))),
                                     phf_max(phf_fabs(map->area[2]), phf_fabs(map->area[3])));
         if (!(lb - ALLOWANCE_REL * area_mag >= margin)) {
@@ -1151,6 +1105,9 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, area_on, cand, out);
     return PHF_OK;
 }
+
+/* (The radar code below keeps its name for the box until it moves.) */
+typedef phf_box aabb;
 
 /* ---- Radar cost: straight segments in closed form ------------------------------
  * With h the distance of the line to the centre and u the coordinate along

@@ -8,6 +8,90 @@
 
 #include "phf/phf_geom.h"
 
+/* ---- Boxes, gaps and clipping shared by phf_geom.c and phf_screen.c ------
+ * One piece of code each, so that the screens of phf_screen.c decide with
+ * the very operations of phf_geom.c's own tests (the same bits: their
+ * claims to give phf_geom.h's answers rest on it). */
+
+/* An axis-aligned box, km. */
+typedef struct phf_box { phf_real x0, y0, x1, y1; } phf_box;
+
+/* The bounding box of a and b (min and max are exact: either order gives
+ * the same bits). */
+static inline phf_box phf_box_of_2(phf_vec2 a, phf_vec2 b)
+{
+    phf_box r;
+    r.x0 = phf_min(a.x, b.x); r.x1 = phf_max(a.x, b.x);
+    r.y0 = phf_min(a.y, b.y); r.y1 = phf_max(a.y, b.y);
+    return r;
+}
+
+/* How far v lies outside [lo, hi] (0 inside). */
+static inline phf_real phf_outside_gap(phf_real v, phf_real lo, phf_real hi)
+{
+    return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
+}
+
+/* The gaps between the box and the rectangle along x and along y, >= 0
+ * (0 where their ranges overlap): their distance is sqrt(gx^2 + gy^2). */
+static inline phf_vec2 phf_box_rect_gaps(const phf_box *b, const phf_rect *r)
+{
+    return phf_v2(phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0)),
+                  phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0)));
+}
+
+/* The closed disc of radius R about c meets the box. */
+static inline int phf_disc_meets_box(phf_vec2 c, phf_real R, const phf_box *b)
+{
+    phf_real gx = phf_outside_gap(c.x, b->x0, b->x1), gy = phf_outside_gap(c.y, b->y0, b->y1);
+    return gx * gx + gy * gy <= R * R;
+}
+
+/* min(x - x0, x1 - x, y - y0, y1 - y): the signed distance of p to the
+ * nearest side line of the box [x0, x1] x [y0, y1]. */
+static inline phf_real phf_box_slack(phf_vec2 p, phf_real x0, phf_real y0, phf_real x1, phf_real y1)
+{
+    return phf_min(phf_min(p.x - x0, x1 - p.x), phf_min(p.y - y0, y1 - p.y));
+}
+
+/* phf_point_area_slack without the checks. */
+static inline phf_real phf_area_slack(const phf_threat_map *map, phf_vec2 p)
+{
+    return phf_box_slack(p, map->area[0], map->area[1], map->area[2], map->area[3]);
+}
+
+/* The least area slack of any point of the box: that of its sides (the
+ * slack is concave and its operations monotone). */
+static inline phf_real phf_box_area_slack(const phf_threat_map *map, const phf_box *b)
+{
+    return phf_min(phf_min(b->x0 - map->area[0], map->area[2] - b->x1),
+                   phf_min(b->y0 - map->area[1], map->area[3] - b->y1));
+}
+
+/* Liang-Barsky: 1 when the segment a-b meets the closed box [x0, x1] x
+ * [y0, y1], with *t_in the parameter where it enters; 0 when it misses. */
+static inline int phf_segment_meets_box(phf_vec2 a, phf_vec2 b, phf_real x0, phf_real y0, phf_real x1,
+                                        phf_real y1, phf_real *t_in)
+{
+    phf_real lo = PHF_R(0.0), hi = PHF_R(1.0), o[2], d[2], mn[2], mx[2];
+    int k;
+    o[0] = a.x; o[1] = a.y; d[0] = b.x - a.x; d[1] = b.y - a.y;
+    mn[0] = x0; mn[1] = y0; mx[0] = x1; mx[1] = y1;
+    for (k = 0; k < 2; ++k) {
+        if (!(d[k] > PHF_R(0.0)) && !(d[k] < PHF_R(0.0))) {
+            if (o[k] < mn[k] || o[k] > mx[k]) return 0;
+        } else {
+            phf_real t1 = (mn[k] - o[k]) / d[k], t2 = (mx[k] - o[k]) / d[k];
+            if (t1 > t2) { phf_real s = t1; t1 = t2; t2 = s; }
+            lo = phf_max(lo, t1);
+            hi = phf_min(hi, t2);
+            if (lo > hi) return 0;
+        }
+    }
+    *t_in = lo;
+    return 1;
+}
+
 /* 1 when phf_bezier_clearance(map, ctrl, n_ctrl, r, max_depth) and
  * phf_bezier_in_area(map, ctrl, n_ctrl, margin, max_depth) would both say
  * CLEAR (the same verdicts: a certified screen), 0 otherwise, also for bad

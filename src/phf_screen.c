@@ -5,42 +5,19 @@
  * phf_geom.h's: nothing here computes a distance or a radar integral of
  * its own, so the answers are those of the public functions. */
 #include "phf_internal_screen.h"
+#include "phf_internal_geom.h"
 
 /* Indices are stored as short. */
 typedef char phf_screen_index_fits[(PHF_MAX_OBSTACLES <= 32767 && PHF_MAX_RADARS <= 32767 &&
                                     PHF_MAX_WAYPOINTS <= 32767) ? 1 : -1];
 
-typedef struct box2 { phf_real x0, y0, x1, y1; } box2;
-
-/* Bounding boxes: min and max are exact, so any order of the points gives
- * the bits of phf_geom.c's own boxes. */
-static box2 box_of_2(phf_vec2 a, phf_vec2 b)
-{
-    box2 r;
-    r.x0 = phf_min(a.x, b.x); r.x1 = phf_max(a.x, b.x);
-    r.y0 = phf_min(a.y, b.y); r.y1 = phf_max(a.y, b.y);
-    return r;
-}
-
-static box2 box_union(box2 a, box2 b)
+/* Bounding boxes (phf_box_of_2 and this): min and max are exact, so any
+ * order of the points gives the bits of phf_geom.c's own boxes. */
+static phf_box box_union(phf_box a, phf_box b)
 {
     a.x0 = phf_min(a.x0, b.x0); a.x1 = phf_max(a.x1, b.x1);
     a.y0 = phf_min(a.y0, b.y0); a.y1 = phf_max(a.y1, b.y1);
     return a;
-}
-
-static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
-{
-    return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
-}
-
-/* The disc of radius R + extra about the radar's centre meets the box
- * (extra = 0: phf_map_radar_cost_polyline's own test). */
-static int disc_meets_box(const phf_radar *rad, const box2 *b, phf_real extra)
-{
-    phf_real gx = outside_gap(rad->center.x, b->x0, b->x1), gy = outside_gap(rad->center.y, b->y0, b->y1);
-    phf_real R = rad->radius + extra;
-    return gx * gx + gy * gy <= R * R;
 }
 
 static phf_real abs_max(phf_real m, phf_real a, phf_real b) { return phf_max(m, phf_max(phf_fabs(a), phf_fabs(b))); }
@@ -49,7 +26,7 @@ static phf_real abs_max(phf_real m, phf_real a, phf_real b) { return phf_max(m, 
  * err by some ulps of the largest coordinate involved (~1e-16 relative);
  * 1e-9 relative leaves ample room, and dismissing less never changes an
  * answer. */
-static phf_real allowance(const box2 *b, const phf_rect *r)
+static phf_real allowance(const phf_box *b, const phf_rect *r)
 {
     phf_real m = abs_max(abs_max(PHF_R(1.0), b->x0, b->x1), b->y0, b->y1);
     if (r) m = abs_max(abs_max(m, r->xmin, r->xmax), r->ymin, r->ymax);
@@ -57,33 +34,32 @@ static phf_real allowance(const box2 *b, const phf_rect *r)
 }
 
 /* phf_geom.c's box test box_rect_dist(b, r) <= rs (the distance from the
- * box to the rectangle, the same operations, so the same decisions; every
+ * box to the rectangle from the same phf_box_rect_gaps, so the same
+ * decisions; every
  * operation is monotone in the box, so a box inside another is never
  * found closer), without the square root where the gaps decide it: the
  * rounded sqrt(gx^2 + gy^2) is never below the larger gap (sqrt(fl(g * g))
  * = g while g * g does not underflow, and rounding is monotone), and is 0
  * when both are. */
-static int box_rect_within(const box2 *b, const phf_rect *r, phf_real rs)
+static int box_rect_within(const phf_box *b, const phf_rect *r, phf_real rs)
 {
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
-    phf_real g = phf_max(gx, gy);
+    phf_vec2 gap = phf_box_rect_gaps(b, r);
+    phf_real g = phf_max(gap.x, gap.y);
     if (g > rs && g > PHF_R(1e-150)) return 0;
     if (!(g > PHF_R(0.0))) return 1;            /* rs >= 0 */
-    return phf_sqrt(gx * gx + gy * gy) <= rs;
+    return phf_sqrt(gap.x * gap.x + gap.y * gap.y) <= rs;
 }
 
 /* Every segment inside the box keeps more than rs from the rectangle,
  * beyond the rounding of the exact measure: its verdict cannot be
  * "closer than rs". */
-static int rect_far(const box2 *b, const phf_rect *r, phf_real rs)
+static int rect_far(const phf_box *b, const phf_rect *r, phf_real rs)
 {
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
+    phf_vec2 g = phf_box_rect_gaps(b, r);
     phf_real need;
-    if (gx * gx + gy * gy < rs * rs) return 0;     /* near: no allowance needed to say so */
+    if (g.x * g.x + g.y * g.y < rs * rs) return 0;     /* near: no allowance needed to say so */
     need = rs + allowance(b, r);
-    return gx >= need || gy >= need || gx * gx + gy * gy >= need * need;
+    return g.x >= need || g.y >= need || g.x * g.x + g.y * g.y >= need * need;
 }
 
 /* The segment a-b misses the rectangle grown by `need` on every side
@@ -93,22 +69,8 @@ static int rect_far(const box2 *b, const phf_rect *r, phf_real rs)
  * the rounding of this test and of the exact measure alike. */
 static int segment_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real need)
 {
-    phf_real lo = PHF_R(0.0), hi = PHF_R(1.0), o[2], d[2], mn[2], mx[2];
-    int k;
-    o[0] = a.x; o[1] = a.y; d[0] = b.x - a.x; d[1] = b.y - a.y;
-    mn[0] = r->xmin - need; mn[1] = r->ymin - need; mx[0] = r->xmax + need; mx[1] = r->ymax + need;
-    for (k = 0; k < 2; ++k) {
-        if (!(d[k] > PHF_R(0.0)) && !(d[k] < PHF_R(0.0))) {
-            if (o[k] < mn[k] || o[k] > mx[k]) return 1;
-        } else {
-            phf_real t1 = (mn[k] - o[k]) / d[k], t2 = (mx[k] - o[k]) / d[k];
-            if (t1 > t2) { phf_real t = t1; t1 = t2; t2 = t; }
-            lo = phf_max(lo, t1);
-            hi = phf_min(hi, t2);
-            if (lo > hi) return 1;
-        }
-    }
-    return 0;
+    phf_real t_in;
+    return !phf_segment_meets_box(a, b, r->xmin - need, r->ymin - need, r->xmax + need, r->ymax + need, &t_in);
 }
 
 /* The line through a and b (a != b) keeps every corner of the rectangle,
@@ -137,7 +99,7 @@ static int line_misses_grown(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real
  * (the graph's blocked edges). */
 static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real rs, int line)
 {
-    box2 bx = box_of_2(a, b);
+    phf_box bx = phf_box_of_2(a, b);
     phf_real need = rs + PHF_R(2.0) * allowance(&bx, r);
     return !(line && line_misses_grown(a, b, r, need)) && !segment_misses_grown(a, b, r, need);
 }
@@ -148,16 +110,10 @@ static int may_come_closer(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real r
  * then negative. */
 static int surely_enters(phf_vec2 a, phf_vec2 b, const phf_rect *r)
 {
-    box2 bx = box_of_2(a, b);
+    phf_box bx = phf_box_of_2(a, b);
     phf_real shrink = PHF_R(2.0) * allowance(&bx, r);
     if (!(r->xmax - r->xmin > PHF_R(2.0) * shrink) || !(r->ymax - r->ymin > PHF_R(2.0) * shrink)) return 0;
     return !segment_misses_grown(a, b, r, -shrink);
-}
-
-/* phf_point_area_slack. */
-static phf_real area_slack(const phf_threat_map *map, phf_vec2 p)
-{
-    return phf_min(phf_min(p.x - map->area[0], map->area[2] - p.x), phf_min(p.y - map->area[1], map->area[3] - p.y));
 }
 
 /* Signed distance segment-rectangle; the map is valid, so it cannot fail. */
@@ -170,7 +126,7 @@ static phf_real seg_sdist(phf_vec2 a, phf_vec2 b, const phf_rect *r)
 
 int phf_screen_near_rects(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real rs, short *near)
 {
-    box2 bx = box_of_2(a, b);
+    phf_box bx = phf_box_of_2(a, b);
     int i, n = 0;
     for (i = 0; i < map->n_rects; ++i)
         if (!rect_far(&bx, &map->rect[i], rs)) near[n++] = (short)i;
@@ -180,13 +136,13 @@ int phf_screen_near_rects(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf
 int phf_screen_segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real rs, phf_real margin,
                             const short *near, int n_near)
 {
-    box2 bx;
+    phf_box bx;
     int k, n = near ? n_near : map->n_rects;
     /* phf_segment_in_area: the slack is concave, its minimum at an end. */
-    if (phf_min(area_slack(map, a), area_slack(map, b)) < margin) return 0;
+    if (phf_min(phf_area_slack(map, a), phf_area_slack(map, b)) < margin) return 0;
     /* phf_segment_clearance starts from PHF_GEOM_FAR. */
     if (PHF_GEOM_FAR < rs) return 0;
-    bx = box_of_2(a, b);
+    bx = phf_box_of_2(a, b);
     for (k = 0; k < n; ++k) {
         const phf_rect *r = &map->rect[near ? near[k] : k];
         if (rect_far(&bx, r, rs) || !may_come_closer(a, b, r, rs, 0)) continue;
@@ -199,12 +155,12 @@ int phf_screen_segment_free(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, p
 
 phf_real phf_screen_segment_radar(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real d_min)
 {
-    box2 bx = box_of_2(a, b);
+    phf_box bx = phf_box_of_2(a, b);
     phf_real sum = PHF_R(0.0);
     int j;
     for (j = 0; j < map->n_radars; ++j) {
         phf_real c = PHF_R(0.0);
-        if (!disc_meets_box(&map->radar[j], &bx, PHF_R(0.0))) continue;
+        if (!phf_disc_meets_box(map->radar[j].center, map->radar[j].radius, &bx)) continue;
         if (phf_radar_cost_segment(&map->radar[j], a, b, d_min, &c) == PHF_OK) sum += c;
     }
     return sum;
@@ -221,7 +177,7 @@ void phf_leg_screen_build(phf_leg_screen *s, const phf_threat_map *map, const ph
     for (i = 0; i < map->n_rects; ++i) used[i] = 0u;
     for (j = 0; j < map->n_radars; ++j) s->n_leg[j] = 0;
     for (k = 0; k + 1 < n; ++k) {
-        box2 b = box_union(box_of_2(lo[k], hi[k]), box_of_2(lo[k + 1], hi[k + 1]));
+        phf_box b = box_union(phf_box_of_2(lo[k], hi[k]), phf_box_of_2(lo[k + 1], hi[k + 1]));
         phf_real tol;
         /* A vertex a + lambda (b - a) may round an ulp out of its interval's
          * box: widen the box by the allowance. */
@@ -240,7 +196,8 @@ void phf_leg_screen_build(phf_leg_screen *s, const phf_threat_map *map, const ph
         /* A leg kept beyond the disc (plus the allowance) has an empty part
          * inside it: its closed-form cost is 0. */
         for (j = 0; j < map->n_radars; ++j)
-            if (disc_meets_box(&map->radar[j], &b, tol)) s->leg[j][s->n_leg[j]++] = (short)k;
+            if (phf_disc_meets_box(map->radar[j].center, map->radar[j].radius + tol, &b))
+                s->leg[j][s->n_leg[j]++] = (short)k;
     }
     for (i = 0; i < map->n_rects; ++i)
         if (used[i]) s->near[s->n_near++] = (short)i;
@@ -252,9 +209,9 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
     int i, k, n = s->n;
     phf_real area_worst = PHF_R(0.0), r = s->r;
     for (k = 0; k < s->n_near; ++k) s->worst[s->near[k]] = PHF_R(0.0);
-    for (i = 0; i < n; ++i) area_worst = phf_max(area_worst, margin - area_slack(map, p[i]));
+    for (i = 0; i < n; ++i) area_worst = phf_max(area_worst, margin - phf_area_slack(map, p[i]));
     for (i = 1; i < n; ++i) {
-        box2 e = box_of_2(p[i - 1], p[i]);
+        phf_box e = phf_box_of_2(p[i - 1], p[i]);
         for (k = 0; k < s->n_rect[i - 1]; ++k) {
             int j = s->rect[i - 1][k];
             phf_real pen;
@@ -281,14 +238,14 @@ void phf_leg_screen_violation(phf_leg_screen *s, const phf_threat_map *map, cons
 phf_real phf_leg_screen_radar(const phf_leg_screen *s, const phf_threat_map *map, const phf_vec2 *p,
                               phf_real d_min)
 {
-    box2 all = box_of_2(p[0], p[1]);
+    phf_box all = phf_box_of_2(p[0], p[1]);
     phf_real sum = PHF_R(0.0);
     int j, k;
-    for (k = 2; k < s->n; ++k) all = box_union(all, box_of_2(p[k], p[k]));
+    for (k = 2; k < s->n; ++k) all = box_union(all, phf_box_of_2(p[k], p[k]));
     /* Radar by radar, legs in order, as phf_map_radar_cost_polyline sums;
      * a radar no leg's box reaches adds nothing either way. */
     for (j = 0; j < map->n_radars; ++j) {
-        if (s->n_leg[j] == 0 || !disc_meets_box(&map->radar[j], &all, PHF_R(0.0))) continue;
+        if (s->n_leg[j] == 0 || !phf_disc_meets_box(map->radar[j].center, map->radar[j].radius, &all)) continue;
         for (k = 0; k < s->n_leg[j]; ++k) {
             int i = s->leg[j][k];
             phf_real c = PHF_R(0.0);
@@ -312,7 +269,7 @@ void phf_leg_screen_build_curves(phf_leg_screen *s, const phf_threat_map *map, c
     for (k = 0; k + 1 < n; ++k) {
         /* The bounding box of the band: the chord's box grown by the
          * band's reach along each axis. */
-        box2 b = box_of_2(p[k], p[k + 1]);
+        phf_box b = phf_box_of_2(p[k], p[k + 1]);
         phf_real dx = phf_fabs(p[k + 1].x - p[k].x), dy = phf_fabs(p[k + 1].y - p[k].y);
         phf_real gx = along * dx + across * dy, gy = along * dy + across * dx;
         b.x0 -= gx; b.y0 -= gy; b.x1 += gx; b.y1 += gy;
@@ -327,8 +284,7 @@ void phf_leg_screen_build_curves(phf_leg_screen *s, const phf_threat_map *map, c
          * point of the box has at least the slack of the box's sides, and
          * this allowance (the area's coordinates included) covers the one
          * phf_bezier_in_area subtracts. */
-        s->in_area[k] = phf_min(phf_min(b.x0 - area.xmin, area.xmax - b.x1), phf_min(b.y0 - area.ymin, area.ymax - b.y1))
-                        >= margin + allowance(&b, &area);
+        s->in_area[k] = phf_box_area_slack(map, &b) >= margin + allowance(&b, &area);
     }
 }
 
