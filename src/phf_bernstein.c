@@ -1,6 +1,7 @@
 /* phf_bernstein.c -- Bernstein-form polynomials and their certified maximum. */
 #include <string.h>
 #include "phf/phf_bernstein.h"
+#include "phf_internal_bernstein.h"
 
 /* Depth at which an interval is no longer split (width 2^-40). */
 #define MAX_DEPTH 40
@@ -21,14 +22,9 @@ void phf_bpoly_const(phf_bpoly *p, phf_real v)
 phf_real phf_bpoly_eval(const phf_bpoly *p, phf_real t)
 {
     phf_real b[PHF_BPOLY_MAX_DEGREE + 1];
-    phf_real s = PHF_R(1.0) - t;
-    int n, i, k;
     if (!readable(p)) return (phf_real)NAN;
-    n = p->degree;
-    memcpy(b, p->c, (size_t)(n + 1) * sizeof b[0]);
-    for (k = 1; k <= n; ++k)
-        for (i = 0; i <= n - k; ++i) b[i] = s * b[i] + t * b[i + 1];
-    return b[0];
+    memcpy(b, p->c, (size_t)(p->degree + 1) * sizeof b[0]);
+    return phf_bern_casteljau(b, p->degree, t, NULL);
 }
 
 /* Binomial coefficient as a real; exact for n <= 2 * PHF_BPOLY_MAX_DEGREE. */
@@ -113,21 +109,6 @@ void phf_bpoly_deriv(const phf_bpoly *p, phf_bpoly *out)
     *out = r;
 }
 
-/* In place: keep the part of b on [0, t] (left) or [t, 1] (right). */
-static void split_keep(phf_real *b, int n, phf_real t, int keep_left)
-{
-    phf_real s = PHF_R(1.0) - t;
-    int k, i;
-    if (keep_left) {
-        /* Left control points are the first entries of each de Casteljau level. */
-        for (k = 1; k <= n; ++k)
-            for (i = n; i >= k; --i) b[i] = s * b[i - 1] + t * b[i];
-    } else {
-        for (k = 1; k <= n; ++k)
-            for (i = 0; i <= n - k; ++i) b[i] = s * b[i] + t * b[i + 1];
-    }
-}
-
 void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly *out)
 {
     phf_bpoly r;
@@ -135,8 +116,13 @@ void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly 
     /* NaN fails every comparison, so it is refused with the rest. */
     if (!readable(p) || !(t0 >= PHF_R(0.0) && t0 <= t1 && t1 <= PHF_R(1.0))) { out->degree = -1; return; }
     r = *p;
-    if (t1 < PHF_R(1.0)) split_keep(r.c, r.degree, t1, 1);
-    if (t0 > PHF_R(0.0) && t1 > PHF_R(0.0)) split_keep(r.c, r.degree, t0 / t1, 0);
+    if (t1 < PHF_R(1.0)) {            /* r: the part over [0, t1] */
+        phf_real b[PHF_BPOLY_MAX_DEGREE + 1];
+        memcpy(b, p->c, (size_t)(p->degree + 1) * sizeof b[0]);
+        (void)phf_bern_casteljau(b, p->degree, t1, r.c);
+    }
+    /* then that part's over [t0 / t1, 1] */
+    if (t0 > PHF_R(0.0) && t1 > PHF_R(0.0)) (void)phf_bern_casteljau(r.c, r.degree, t0 / t1, NULL);
     *out = r;
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 #include "phf/phf_geom.h"
 #include "phf_internal_geom.h"
+#include "phf_internal_bernstein.h"
 
 size_t phf_sizeof_rect(void) { return sizeof(phf_rect); }
 size_t phf_sizeof_radar(void) { return sizeof(phf_radar); }
@@ -270,30 +271,13 @@ static phf_vec2 bez_eval_d(const phf_vec2 *p, int n, phf_real t, phf_vec2 *deriv
  * split at t1, then split the left part at t0 / t1. */
 static void bez_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf_vec2 *out)
 {
-    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS] = { { PHF_R(0.0), PHF_R(0.0) } };
-    phf_real s, u;
-    int i, k;
-    for (i = 0; i < n; ++i) w[i] = p[i];
-    if (t1 < PHF_R(1.0)) {
-        /* out = left part [0, t1] */
-        s = PHF_R(1.0) - t1;
-        out[0] = w[0];
-        for (k = 1; k < n; ++k) {
-            for (i = 0; i < n - k; ++i)
-                w[i] = phf_v2(s * w[i].x + t1 * w[i + 1].x, s * w[i].y + t1 * w[i + 1].y);
-            out[k] = w[0];
-        }
-        for (i = 0; i < n; ++i) w[i] = out[i];
+    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
+    memcpy(out, p, (size_t)n * sizeof *out);
+    if (t1 < PHF_R(1.0)) {            /* out = the part over [0, t1] */
+        memcpy(w, p, (size_t)n * sizeof *w);
+        (void)phf_bezier_casteljau(w, n, t1, out, NULL);
     }
-    u = t0 / t1;
-    s = PHF_R(1.0) - u;
-    /* out = right part [u, 1] of w */
-    out[n - 1] = w[n - 1];
-    for (k = 1; k < n; ++k) {
-        for (i = 0; i < n - k; ++i)
-            w[i] = phf_v2(s * w[i].x + u * w[i + 1].x, s * w[i].y + u * w[i + 1].y);
-        out[n - 1 - k] = w[n - 1 - k];
-    }
+    (void)phf_bezier_casteljau(out, n, t0 / t1, NULL, NULL);   /* its part over [t0 / t1, 1] */
 }
 
 static phf_box points_box(const phf_vec2 *p, int n)

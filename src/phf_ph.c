@@ -3,6 +3,7 @@
 #include "phf/phf_ph.h"
 #include "phf_internal_complex.h"
 #include "phf_internal_ph.h"
+#include "phf_internal_bernstein.h"
 
 /* The rotation of the line L(t) = alpha t + beta from t = ta to t = tb
  * (ta < tb) as the complex number z = conj(L(ta)) L(tb) (its argument is
@@ -63,33 +64,13 @@ static phf_real product_arg_change(phf_vec2 z1, int q1, phf_vec2 z2, int q2)
 
 /* ---- Bernstein polynomials ----------------------------------------------- */
 
-/* Value at t of the degree-n (n <= 8) Bernstein polynomial c[0..n]. */
+/* Value at t of the degree-n (n <= 5) Bernstein polynomial c[0..n]. */
 static phf_real bern_eval(const phf_real *c, int n, phf_real t)
 {
-    phf_real b[9];
-    phf_real u = PHF_R(1.0) - t;
-    int i, k;
+    phf_real b[6];
+    int i;
     for (i = 0; i <= n; ++i) b[i] = c[i];
-    for (k = 1; k <= n; ++k)
-        for (i = 0; i <= n - k; ++i) b[i] = u * b[i] + t * b[i + 1];
-    return b[0];
-}
-
-/* Split the degree-n (n <= 8) Bernstein polynomial c at t: lo over [0, t],
- * hi over [t, 1] (both may alias nothing but each other's absence). */
-static void bern_split(const phf_real *c, int n, phf_real t, phf_real *lo, phf_real *hi)
-{
-    phf_real b[9];
-    phf_real u = PHF_R(1.0) - t;
-    int i, k;
-    for (i = 0; i <= n; ++i) b[i] = c[i];
-    lo[0] = b[0];
-    hi[n] = b[n];
-    for (k = 1; k <= n; ++k) {
-        for (i = 0; i <= n - k; ++i) b[i] = u * b[i] + t * b[i + 1];
-        lo[k] = b[0];
-        hi[n - k] = b[n - k];
-    }
+    return phf_bern_casteljau(b, n, t, NULL);
 }
 
 /* Complex quadratic Bernstein polynomial w at t, and its derivative. */
@@ -487,12 +468,9 @@ phf_status phf_ph5_hermite_ends_ws(phf_vec2 p0, phf_real theta0, phf_real m0, co
 static phf_vec2 bezier5_point(const phf_vec2 p[6], phf_real t)
 {
     phf_vec2 b[6];
-    phf_real u = PHF_R(1.0) - t;
-    int i, k;
+    int i;
     for (i = 0; i < 6; ++i) b[i] = p[i];
-    for (k = 1; k < 6; ++k)
-        for (i = 0; i < 6 - k; ++i) b[i] = phf_v2_add(phf_v2_scale(b[i], u), phf_v2_scale(b[i + 1], t));
-    return b[0];
+    return phf_bezier_casteljau(b, 6, t, NULL, NULL);
 }
 
 /* Every number of a caller's segment finite (their consistency, all
@@ -1749,8 +1727,10 @@ static void seed_values(const phf_ph5 *seg, phf_ph5_kmax *best)
 static void box_halve(const ph_box *b, ph_box *lo, ph_box *hi)
 {
     phf_real tm = PHF_R(0.5) * (b->t0 + b->t1);
-    bern_split(b->n, 2, PHF_R(0.5), lo->n, hi->n);
-    bern_split(b->sg, 4, PHF_R(0.5), lo->sg, hi->sg);
+    memcpy(hi->n, b->n, sizeof hi->n);
+    memcpy(hi->sg, b->sg, sizeof hi->sg);
+    (void)phf_bern_casteljau(hi->n, 2, PHF_R(0.5), lo->n);
+    (void)phf_bern_casteljau(hi->sg, 4, PHF_R(0.5), lo->sg);
     lo->t0 = b->t0; lo->t1 = tm; hi->t0 = tm; hi->t1 = b->t1;
     lo->depth = hi->depth = b->depth + 1;
 }
@@ -1842,50 +1822,41 @@ phf_status phf_ph5_max_curvature(const phf_ph5 *seg, phf_real rtol, phf_ph5_kmax
 
 phf_status phf_bezier5_split(const phf_vec2 in[6], phf_real t, phf_vec2 left[6], phf_vec2 right[6])
 {
-    phf_real x[6], y[6], xl[6], yl[6], xr[6], yr[6];
     int i;
     if (!in || !left || !right) return PHF_E_NULL;
     if (!phf_isfinite(t)) return PHF_E_NONFINITE;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < 6; ++i)
         if (!phf_v2_isfinite(in[i])) return PHF_E_NONFINITE;
-        x[i] = in[i].x; y[i] = in[i].y;
-    }
     if (!(t > PHF_R(0.0) && t < PHF_R(1.0))) return PHF_E_BAD_ARG;
-    bern_split(x, 5, t, xl, xr);
-    bern_split(y, 5, t, yl, yr);
-    for (i = 0; i < 6; ++i) {
-        left[i] = phf_v2(xl[i], yl[i]);
-        right[i] = phf_v2(xr[i], yr[i]);
-    }
+    memcpy(right, in, 6 * sizeof *right);            /* they may not overlap (phf_ph.h) */
+    (void)phf_bezier_casteljau(right, 6, t, left, NULL);
     return PHF_OK;
 }
 
 phf_status phf_ph5_split(const phf_ph5 *seg, phf_real t, phf_ph5 *left, phf_ph5 *right)
 {
-    phf_real x[3], y[3], xl[3], yl[3], xr[3], yr[3], sl, sr;
-    phf_vec2 mid;
+    phf_vec2 wl[3], wr[3], mid;
+    phf_real sl, sr;
     phf_status st;
-    int i;
     if (!seg) return PHF_E_NULL;
     if (!phf_isfinite(t)) return PHF_E_NONFINITE;
     if ((st = seg_check(seg)) != PHF_OK) return st;
     if (!(t > PHF_R(0.0) && t < PHF_R(1.0))) return PHF_E_BAD_ARG;
-    for (i = 0; i < 3; ++i) { x[i] = seg->w[i].x; y[i] = seg->w[i].y; }
-    bern_split(x, 2, t, xl, xr);
-    bern_split(y, 2, t, yl, yr);
+    memcpy(wr, seg->w, sizeof wr);    /* the preimage's parts: wl over [0, t], wr over [t, 1] */
+    (void)phf_bezier_casteljau(wr, 3, t, wl, NULL);
     /* r_left(u) = r(t u): r_left' = t w(t u)^2, so w_left = sqrt(t) w(t u). */
     sl = phf_sqrt(t);
     sr = phf_sqrt(PHF_R(1.0) - t);
     mid = bezier5_point(seg->p, t);
     if (left) {
-        st = phf_ph5_from_preimage(seg->p[0], phf_v2(sl * xl[0], sl * yl[0]), phf_v2(sl * xl[1], sl * yl[1]),
-                                   phf_v2(sl * xl[2], sl * yl[2]), left);
+        st = phf_ph5_from_preimage(seg->p[0], phf_v2(sl * wl[0].x, sl * wl[0].y), phf_v2(sl * wl[1].x, sl * wl[1].y),
+                                   phf_v2(sl * wl[2].x, sl * wl[2].y), left);
         if (st != PHF_OK) return st;
         left->p[5] = mid;
     }
     if (right) {
-        st = phf_ph5_from_preimage(mid, phf_v2(sr * xr[0], sr * yr[0]), phf_v2(sr * xr[1], sr * yr[1]),
-                                   phf_v2(sr * xr[2], sr * yr[2]), right);
+        st = phf_ph5_from_preimage(mid, phf_v2(sr * wr[0].x, sr * wr[0].y), phf_v2(sr * wr[1].x, sr * wr[1].y),
+                                   phf_v2(sr * wr[2].x, sr * wr[2].y), right);
         if (st != PHF_OK) return st;
         right->p[5] = seg->p[5];
     }

@@ -1,0 +1,51 @@
+/* phf_internal_bernstein.h -- de Casteljau's algorithm, once for every
+ * module that evaluates or subdivides a polynomial or a curve in Bernstein
+ * form (phf_bernstein.c, phf_ph.c, phf_geom.c); not exported, not part of
+ * the API.  Every level is b_i <- (1 - t) b_i + t b_(i+1), in that order
+ * of operations, so each caller keeps the bits it had with its own copy.
+ * (phf_plan_sample.c's bern_split interpolates as b_i + t (b_(i+1) - b_i)
+ * and phf_geom.c's bez_halve takes midpoints (b_i + b_(i+1)) / 2: they
+ * round differently, so they stay apart.)
+ *
+ * In place, on the caller's copy: it sizes the copy for its own degrees
+ * (a buffer here would be sized for the largest, on every caller's stack),
+ * and the compiler unrolls the small constant degrees of the PH code. */
+#ifndef PHF_INTERNAL_BERNSTEIN_H
+#define PHF_INTERNAL_BERNSTEIN_H
+
+#include "phf/phf_math.h"
+
+/* The degree-n polynomial b[0..n] (n >= 0) at t, in place: b becomes its
+ * coefficients over [t, 1] (b[0] the value at t) and lo, when not NULL
+ * (and not b), gets those over [0, t].  Returns the value at t. */
+static inline phf_real phf_bern_casteljau(phf_real *b, int n, phf_real t, phf_real *lo)
+{
+    phf_real s = PHF_R(1.0) - t;
+    int i, k;
+    if (lo) lo[0] = b[0];
+    for (k = 1; k <= n; ++k) {
+        for (i = 0; i <= n - k; ++i) b[i] = s * b[i] + t * b[i + 1];
+        if (lo) lo[k] = b[0];
+    }
+    return b[0];
+}
+
+/* The curve of the n control points w[0..n-1] (n >= 1) at t, in place: w
+ * becomes the control points of its part over [t, 1] (w[0] the point at
+ * t) and left, when not NULL (and not w), gets those over [0, t]; deriv,
+ * when not NULL and n >= 2, gets the derivative at t (n - 1 times the
+ * difference of the last level's two points).  Returns the point at t. */
+static inline phf_vec2 phf_bezier_casteljau(phf_vec2 *w, int n, phf_real t, phf_vec2 *left, phf_vec2 *deriv)
+{
+    phf_real s = PHF_R(1.0) - t;
+    int i, k;
+    if (left) left[0] = w[0];
+    for (k = 1; k < n; ++k) {
+        if (deriv && k == n - 1) *deriv = phf_v2_scale(phf_v2_sub(w[1], w[0]), (phf_real)(n - 1));
+        for (i = 0; i < n - k; ++i) w[i] = phf_v2(s * w[i].x + t * w[i + 1].x, s * w[i].y + t * w[i + 1].y);
+        if (left) left[k] = w[0];
+    }
+    return w[0];
+}
+
+#endif /* PHF_INTERNAL_BERNSTEIN_H */
