@@ -2,6 +2,7 @@
 #include <string.h>
 #include "phf/phf_g2.h"
 #include "phf_internal_complex.h"
+#include "phf_internal_ph.h"
 
 #if PHF_WITH_G2
 
@@ -34,18 +35,13 @@ static phf_vec2 lin2(phf_real ka, phf_vec2 a, phf_real kb, phf_vec2 b)
 
 /* ---- The triarc ------------------------------------------------------------ */
 
+/* The Hermite data's rule, and finite end curvatures (a NaN one is
+ * PHF_E_NONFINITE before any other finding, as for the rest). */
 static phf_status triarc_check(phf_vec2 p0, phf_real theta0, phf_real m0, phf_real kappa0,
                                phf_vec2 p1, phf_real theta1, phf_real m1, phf_real kappa1)
 {
-    phf_real scale, d;
-    if (!phf_v2_isfinite(p0) || !phf_v2_isfinite(p1) || !phf_isfinite(theta0) || !phf_isfinite(theta1)
-        || !phf_isfinite(m0) || !phf_isfinite(m1) || !phf_isfinite(kappa0) || !phf_isfinite(kappa1))
-        return PHF_E_NONFINITE;
-    if (!(m0 > PHF_R(0.0)) || !(m1 > PHF_R(0.0))) return PHF_E_BAD_ARG;
-    scale = phf_max(PHF_R(1.0), phf_max(phf_v2_norm(p0), phf_v2_norm(p1)));
-    d = phf_v2_norm(phf_v2_sub(p1, p0));
-    if (!(d > PHF_R(1e-12) * scale)) return PHF_E_DEGENERATE;
-    return PHF_OK;
+    if (!phf_isfinite(kappa0) || !phf_isfinite(kappa1)) return PHF_E_NONFINITE;
+    return phf_ph5_ends_check(p0, theta0, m0, p1, theta1, m1);
 }
 
 /* The three pieces from a0, a1, e, b1, b2 (c and g follow), from p0; the
