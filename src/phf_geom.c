@@ -467,47 +467,70 @@ static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const 
  * is >= r are dismissed, a point whose measure is < r ends the search
  * (out->verdict VIOLATED).  decide = 0 (the minimum to within tol): pieces
  * whose lower bound is >= upper - tol are dismissed.  Pieces still open at
- * max_depth mark the result UNDECIDED.  out->lower / upper / rect / t /
- * pieces accumulate over calls.  Depth-first: the stack holds at most
- * max_depth + 1 pieces. */
-static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_rect *box, int box_index,
-                             int decide, phf_real r, phf_real tol, int max_depth, phf_real slack,
-                             phf_curve_check *out)
+ * max_depth mark the result UNDECIDED.  out->lower / upper / rect / t
+ * accumulate over calls, *pieces (the work budget, PHF_GEOM_MAX_PIECES)
+ * too.  Depth-first: the stack holds at most max_depth + 1 pieces.
+ *
+ * verdict_only = 1 (kind MEASURE_RECT, decide = 1, tol = 0, out NULL): the
+ * search reduced to its verdict, for a rectangle whose curve end points
+ * are known to be >= r from it and whose other searches left the upper
+ * bound >= r, so that the threshold is r throughout.  Returns 1 exactly
+ * when the full search would say CLEAR: it examines the same pieces in
+ * the same order and takes the same decisions on them, but returns 0 at
+ * the first piece that cannot be settled or point closer than r (the
+ * verdict can then no longer be CLEAR), measures each subdivision point
+ * once (the two halves share it: the full search measures it as the left
+ * half's end and the right half's start), and skips the separation bound
+ * where it cannot reach the threshold (see measure_lower: a bound below r
+ * - 3 slack neither settles a piece nor makes it stuck).  ctrl_box, if not
+ * NULL, is points_box(ctrl, n).  The full search returns 1.  Inlined
+ * into each of its two callers, where verdict_only is a constant: the
+ * screen's search stays as lean as a search written for it alone. */
+#if defined(__GNUC__) || defined(__clang__)
+#define BB_INLINE __attribute__((always_inline)) inline
+#else
+#define BB_INLINE inline
+#endif
+static BB_INLINE int bb_search(int kind, const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *box,
+                            int box_index, int decide, phf_real r, phf_real tol, int max_depth, phf_real slack,
+                            int verdict_only, int *pieces, phf_curve_check *out)
 {
     bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
     phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
     phf_real stop_below = decide ? r : -PHF_GEOM_FAR, clear_at = decide ? r : PHF_GEOM_FAR;
+    phf_real useless = verdict_only ? r - PHF_R(3.0) * slack : -PHF_GEOM_FAR;
     int top = 1, i, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
     stack[0].t0 = PHF_R(0.0);
     stack[0].t1 = PHF_R(1.0);
     stack[0].depth = 0;
     while (top > 0) {
         bb_piece cur = stack[--top];
-        phf_real v0, v1, lb, thresh, mid;
+        phf_real lb, thresh = r, mid;
         int settled, stuck;
-        out->pieces += 1;
+        *pieces += 1;
         if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
         known = 0;
         /* The end points of a piece lie on the curve (the curve's own ends exactly). */
         if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
         if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
-        v0 = measure_point(kind, p[0], box);
-        v1 = measure_point(kind, p[n - 1], box);
-        if (v0 < out->upper) { out->upper = v0; out->t = cur.t0; out->rect = box_index; }
-        if (v1 < out->upper) { out->upper = v1; out->t = cur.t1; out->rect = box_index; }
-        thresh = phf_min(clear_at, out->upper - tol);
-        if (out->upper < stop_below) {
-            /* Violated: the bounds of what is left, then stop. */
-            out->verdict = PHF_VERDICT_VIOLATED;
-            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
-            for (i = 0; i < top; ++i) {
-                piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
+        if (!verdict_only) {
+            phf_real v0 = measure_point(kind, p[0], box), v1 = measure_point(kind, p[n - 1], box);
+            if (v0 < out->upper) { out->upper = v0; out->t = cur.t0; out->rect = box_index; }
+            if (v1 < out->upper) { out->upper = v1; out->t = cur.t1; out->rect = box_index; }
+            thresh = phf_min(clear_at, out->upper - tol);
+            if (out->upper < stop_below) {
+                /* Violated: the bounds of what is left, then stop. */
+                out->verdict = PHF_VERDICT_VIOLATED;
                 out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
+                for (i = 0; i < top; ++i) {
+                    piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
+                    out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
+                }
+                return 0;
             }
-            return;
         }
         /* certified: minus the rounding allowance */
-        lb = measure_lower(kind, p, n, box, thresh + slack, -PHF_GEOM_FAR, NULL) - slack;
+        lb = measure_lower(kind, p, n, box, thresh + slack, useless, cur.depth == 0 ? ctrl_box : NULL) - slack;
         /* Dismissed when settled; when only the rounding allowance keeps it
          * open (further bisection cannot help: a graze) it is settled too
          * in the search for the minimum, undecided in a yes/no test, as it
@@ -515,9 +538,12 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         settled = lb >= thresh;
         stuck = !settled && lb + PHF_R(2.0) * slack >= thresh;
         if (stuck && !decide) settled = 1;      /* the minimum to within tol + 2 slack */
-        if (settled || stuck || cur.depth >= max_depth || out->pieces >= PHF_GEOM_MAX_PIECES) {
-            if (!settled) out->verdict = PHF_VERDICT_UNDECIDED;
-            out->lower = phf_min(out->lower, lb);
+        if (settled || stuck || cur.depth >= max_depth || *pieces >= PHF_GEOM_MAX_PIECES) {
+            if (!settled) {
+                if (verdict_only) return 0;
+                out->verdict = PHF_VERDICT_UNDECIDED;
+            }
+            if (!verdict_only) out->lower = phf_min(out->lower, lb);
             continue;
         }
         /* Right half below, left half on top: the search runs along t.  The
@@ -525,58 +551,27 @@ static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_re
         mid = PHF_R(0.5) * (cur.t0 + cur.t1);
         bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
         known = 1;
-        stack[top].t0 = mid; stack[top].t1 = cur.t1;
-        stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
-        stack[top].depth = stack[top + 1].depth = cur.depth + 1;
-        top += 2;
-    }
-}
-
-/* branch_and_bound(MEASURE_RECT, ..., decide = 1, r, tol = 0, ...) against
- * one rectangle whose curve end points are known to be >= r from it, and
- * whose other searches left out->upper >= r, reduced to its verdict: 1
- * exactly when that search would say CLEAR.  It examines the same pieces
- * in the same order and takes the same decisions on them (threshold r, the
- * same bound with the same `enough`, the same depth and work limits on
- * *pieces), but stops at the first piece that cannot be settled or point
- * closer than r (the verdict can then no longer be CLEAR), measures each
- * subdivision point once (the two halves share it: the full search
- * measures it as the left half's end and the right half's start), and
- * skips the separation bound where it cannot reach the thresholds (see
- * measure_lower: a bound below r - 3 slack neither settles a piece nor
- * makes it stuck).  ctrl_box is points_box(ctrl, n). */
-static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *rc, phf_real r,
-                             int max_depth, phf_real slack, int *pieces)
-{
-    bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
-    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
-    phf_real enough = r + slack, useless = r - PHF_R(3.0) * slack;
-    int top = 1, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
-    stack[0].t0 = PHF_R(0.0);
-    stack[0].t1 = PHF_R(1.0);
-    stack[0].depth = 0;
-    while (top > 0) {
-        bb_piece cur = stack[--top];
-        phf_real lb, mid;
-        *pieces += 1;
-        if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
-        known = 0;
-        if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
-        if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
-        lb = measure_lower(MEASURE_RECT, p, n, rc, enough, useless, cur.depth == 0 ? ctrl_box : NULL) - slack;
-        if (lb >= r) continue;                                          /* settled */
-        if (lb + PHF_R(2.0) * slack >= r || cur.depth >= max_depth || *pieces >= PHF_GEOM_MAX_PIECES)
-            return 0;                                                   /* stuck, or a limit: undecided */
-        mid = PHF_R(0.5) * (cur.t0 + cur.t1);
-        bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
-        known = 1;
-        if (point_rect_sdist(p[n - 1], rc) < r) return 0;              /* the shared point: violated */
+        if (verdict_only && measure_point(kind, p[n - 1], box) < r) return 0;   /* the shared point: violated */
         stack[top].t0 = mid; stack[top].t1 = cur.t1;
         stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
         stack[top].depth = stack[top + 1].depth = cur.depth + 1;
         top += 2;
     }
     return 1;
+}
+
+static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_rect *box, int box_index,
+                             int decide, phf_real r, phf_real tol, int max_depth, phf_real slack,
+                             phf_curve_check *out)
+{
+    (void)bb_search(kind, ctrl, n, NULL, box, box_index, decide, r, tol, max_depth, slack, 0, &out->pieces, out);
+}
+
+/* bb_search's verdict alone against rectangle rc (see there). */
+static int rect_search_clear(const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *rc, phf_real r,
+                             int max_depth, phf_real slack, int *pieces)
+{
+    return bb_search(MEASURE_RECT, ctrl, n, ctrl_box, rc, -1, 1, r, PHF_R(0.0), max_depth, slack, 1, pieces, NULL);
 }
 
 static phf_status check_curve_args(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real x,
