@@ -10,6 +10,10 @@ static inline phf_vec2 phf_cx_mul(phf_vec2 a, phf_vec2 b)
     return phf_v2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x);
 }
 
+/* |z|_1 = |Re z| + |Im z|: a bound of |z| without a square root, and
+ * within a factor sqrt(2) of it. */
+static inline phf_real phf_cx_l1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
+
 /* Principal square root (real part >= 0; on the negative real axis the
  * imaginary part is >= 0), stable in both half planes. */
 static inline phf_vec2 phf_cx_sqrt(phf_vec2 z)

@@ -286,8 +286,6 @@ static int preimage_safe(phf_vec2 p0, const phf_vec2 w[3])
     return 1;
 }
 
-static phf_real cx_l1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
-
 /* preimage_safe for all four candidates, known without their roots: with
  * the components of w0 and w2 below 1e15 and |disc| <= |disc|_1 below
  * 1e30 for both pairs, |root| < 1e15 and w1 = (-3 (w0 + w2) +- root) / 4
@@ -296,8 +294,8 @@ static phf_real cx_l1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
 static int pairs_safe(const hermite_base *h, const phf_vec2 disc[2])
 {
     const phf_real lim = PHF_R(1e15);
-    return phf_v2_dot(h->w0, h->w0) > PHF_R(0.0) && cx_l1(h->w0) < lim && cx_l1(h->sq1) < lim
-        && cx_l1(disc[0]) < lim * lim && cx_l1(disc[1]) < lim * lim
+    return phf_v2_dot(h->w0, h->w0) > PHF_R(0.0) && phf_cx_l1(h->w0) < lim && phf_cx_l1(h->sq1) < lim
+        && phf_cx_l1(disc[0]) < lim * lim && phf_cx_l1(disc[1]) < lim * lim
         && phf_fabs(h->p0.x) < PHF_R(1e300) && phf_fabs(h->p0.y) < PHF_R(1e300);
 }
 
@@ -321,7 +319,7 @@ static phf_real turning_floor_margin(phf_vec2 w0, phf_vec2 w2, phf_vec2 disc)
 {
     phf_vec2 s = phf_v2_add(w0, w2);
     phf_real n0 = phf_v2_dot(w0, w0), n2 = phf_v2_dot(w2, w2);
-    phf_real sum = n0 + (PHF_R(9.0) * phf_v2_dot(s, s) + cx_l1(disc)) * PHF_R(0.125) + n2;
+    phf_real sum = n0 + (PHF_R(9.0) * phf_v2_dot(s, s) + phf_cx_l1(disc)) * PHF_R(0.125) + n2;
     phf_real m = PHF_R(2e-11) * (PHF_R(1.0) + sum / phf_min(n0, n2));
     return m < (phf_real)HUGE_VAL ? m : (phf_real)HUGE_VAL;
 }
@@ -1107,13 +1105,13 @@ static void zeros_moved(const phf_vec2 w[3], phf_vec2 a, const phf_vec2 z[2], ph
     /* l1 norms above, max norms below: no square root but where the pair
      * is nearly double (min by the comparison) */
     phf_vec2 d = phf_v2_sub(w[1], w[0]), s = phf_v2_sub(z[0], z[1]);
-    phf_real na = cx_l1(a), ra = phf_max(phf_fabs(a.x), phf_fabs(a.y)), rs = ra * phf_max(phf_fabs(s.x), phf_fabs(s.y));
-    phf_real del = PHF_R(32.0 * 2.220446049250313e-16) * (cx_l1(d) * cx_l1(d) + na * cx_l1(w[0]));
+    phf_real na = phf_cx_l1(a), ra = phf_max(phf_fabs(a.x), phf_fabs(a.y)), rs = ra * phf_max(phf_fabs(s.x), phf_fabs(s.y));
+    phf_real del = PHF_R(32.0 * 2.220446049250313e-16) * (phf_cx_l1(d) * phf_cx_l1(d) + na * phf_cx_l1(w[0]));
     phf_real zm = ra * phf_max(phf_max(phf_fabs(z[0].x), phf_fabs(z[0].y)), phf_max(phf_fabs(z[1].x), phf_fabs(z[1].y)));
     /* dz_i = dq |z_i| / (|a| max |z|), dq = min(del / rs, sqrt(del)): one division */
     phf_real k = (del > rs * rs ? phf_sqrt(del) * rs : del) / (rs * zm);
-    dz[0] = k * cx_l1(z[0]);
-    dz[1] = k * cx_l1(z[1]);
+    dz[0] = k * phf_cx_l1(z[0]);
+    dz[1] = k * phf_cx_l1(z[1]);
 }
 
 /* The zeros of w that grade the panels (w_zeros), and dz, how far
@@ -1225,8 +1223,6 @@ static phf_status quad_unit(const phf_ph5 *seg, phf_real rtol, phf_real *energy,
 }
 
 /* ---- Bending energy: closed form ----------------------------------------- */
-
-static phf_real cx_n1(phf_vec2 z) { return phf_fabs(z.x) + phf_fabs(z.y); }
 
 static phf_vec2 cx_inv(phf_vec2 z)
 {
@@ -1449,9 +1445,9 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
         /* The rounding of each term is relative to the moduli of the
          * complex numbers it is made of, not to its real part (a large
          * product may have a small real part): |.|_1 bounds of those. */
-        nA = cx_n1(A); ns = cx_n1(s); nu = cx_n1(u); nv = cx_n1(v); nk = cx_n1(k); nr = cx_n1(r);
+        nA = phf_cx_l1(A); ns = phf_cx_l1(s); nu = phf_cx_l1(u); nv = phf_cx_l1(v); nk = phf_cx_l1(k); nr = phf_cx_l1(r);
         nc1 = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
-        sa += nk * nr * (PHF_R(0.5) * cx_n1(rs) + nA + PHF_R(3.0) * ns) + nc1 * phf_fabs(th);
+        sa += nk * nr * (PHF_R(0.5) * phf_cx_l1(rs) + nA + PHF_R(3.0) * ns) + nc1 * phf_fabs(th);
         kap[i] = PHF_R(2.0) * c1.x;        /* the pair's coefficient of s / P */
         kapa[i] = PHF_R(2.0) * nc1;
         lq[i] = pp / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
@@ -1484,7 +1480,7 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
      * from the axis (tests/test_ph.c) had a bound 10x too small. */
     zeros_moved(w, a, z, dz);
     for (i = 0; i < 2; ++i)
-        sa += phf_fabs(*energy) * (PHF_R(64.0) * (PHF_R(1.0) + cx_n1(z[i])) + dz[i] / PH_CLOSED_ERR) / phf_fabs(z[i].y);
+        sa += phf_fabs(*energy) * (PHF_R(64.0) * (PHF_R(1.0) + phf_cx_l1(z[i])) + dz[i] / PH_CLOSED_ERR) / phf_fabs(z[i].y);
     *sum_abs = sa;
     return phf_isfinite(*energy) && phf_isfinite(*sum_abs) ? 0 : -1;
 }
