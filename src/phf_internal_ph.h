@@ -9,13 +9,14 @@
 #define PHF_INTERNAL_PH_H
 
 #include "phf/phf_ph.h"
+#include "phf_internal_bernstein.h"
 
 /* phf_ph5_bending_energy with *scratch as its working memory (not NULL). */
 PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_ws(const phf_ph5 *seg, phf_real rtol, phf_real *energy,
                                                      phf_real *err, phf_ph5_energy_scratch *scratch);
 
 /* The two methods behind it, for the tests.  The closed form (partial
- * fractions over the zeros of w, see src/phf_ph.c): *energy and *err, a
+ * fractions over the zeros of w, see src/phf_ph_energy_closed.c): *energy and *err, a
  * bound of its rounding error (16 ulp of the sum of its terms' moduli, 128
  * ulp of the majorant of a pair near the axis, plus the zeros' own
  * rounding, ~ ulp / |z1 - z2| for nearly double zeros; truthful where it
@@ -79,5 +80,64 @@ PHF_WARN_UNUSED phf_status phf_ph5_hermite_ends_ws(phf_vec2 p0, phf_real theta0,
  * (t in [0, 1], seg valid): for samples that need only sigma, kappa,
  * dkappa/ds and perhaps the tangent.  Same bits for those. */
 void phf_ph5_frame_shape(const phf_ph5 *seg, phf_real t, int with_tangent, phf_ph5_frame *out);
+
+/* ---- Shared by the module's files (phf_ph.c, phf_ph_eval.c,
+ * phf_ph_energy.c, phf_ph_energy_closed.c, phf_ph_kmax.c) --------------- */
+
+static inline int phf_v2_finite3(phf_vec2 a, phf_vec2 b, phf_vec2 c)
+{
+    return phf_v2_isfinite(a) && phf_v2_isfinite(b) && phf_v2_isfinite(c);
+}
+
+/* Value at t of the degree-n (n <= 5) Bernstein polynomial c[0..n]
+ * (phf_ph.c, where the total turning's sign tests inline it). */
+phf_real phf_ph5_bern_eval(const phf_real *c, int n, phf_real t);
+
+/* Complex quadratic Bernstein polynomial w at t, and its derivative. */
+static inline phf_vec2 phf_ph5_w_eval(const phf_vec2 w[3], phf_real t, phf_vec2 *dw)
+{
+    phf_real u = PHF_R(1.0) - t;
+    phf_vec2 a = phf_v2_add(phf_v2_scale(w[0], u), phf_v2_scale(w[1], t));
+    phf_vec2 b = phf_v2_add(phf_v2_scale(w[1], u), phf_v2_scale(w[2], t));
+    if (dw) *dw = phf_v2_scale(phf_v2_sub(b, a), PHF_R(2.0));
+    return phf_v2_add(phf_v2_scale(a, u), phf_v2_scale(b, t));
+}
+
+/* PHF_OK when every number of the segment is finite, else
+ * PHF_E_NONFINITE (phf_ph_eval.c). */
+phf_status phf_ph5_seg_check(const phf_ph5 *seg);
+
+/* The preimage w = a t^2 + b t + c as two linear factors (phf_ph.c):
+ * w = (a t - q)(q t - c) / q. */
+void phf_ph5_w_factor(const phf_vec2 w[3], phf_vec2 *a, phf_vec2 *q, phf_vec2 *c);
+
+/* The complex zeros of w, q / a and c / q where they exist; returns how
+ * many (phf_ph.c). */
+int phf_ph5_w_zeros(const phf_vec2 w[3], phf_vec2 z[2]);
+
+/* dz[i], how far rounding may have moved the zeros z of w (a = w's
+ * leading coefficient), for the quadrature's grading and the closed
+ * form's bound (phf_ph_energy.c). */
+void phf_ph5_zeros_moved(const phf_vec2 w[3], phf_vec2 a, const phf_vec2 z[2], phf_real dz[2]);
+
+/* The closed form's error bound per unit of the moduli sum: 16 ulp.  4
+ * sufficed over the 39 000 segments of the paper plans of poses 1 and 4
+ * (the error at most 0.38 of it), but nearly linear preimages reached
+ * 1.43 times it (4 of 396 000 random ones, found in review); 16 leave a
+ * factor of 2.8 over the worst seen.  tests/test_ph.c checks it against
+ * the quadrature, those preimages included. */
+#define PHF_PH5_CLOSED_ERR PHF_R(16.0 * 2.220446049250313e-16)
+
+/* The closed form is used only where its bound is within this relative
+ * accuracy (and within rtol); elsewhere the quadrature.  1e-7: the
+ * bound is truthful below 1e-6 (tests/test_ph.c), and 1e-9 sent 5 % more
+ * of paper pose 1's segments to the quadrature for no gain at the
+ * planner's rtol 1e-5. */
+#define PHF_PH5_CLOSED_RTOL PHF_R(1e-7)
+
+/* The closed form of the energy of the unit-scaled preimage w: 0 with *e
+ * and *sa (the moduli sum its error bound is PHF_PH5_CLOSED_ERR of), -1
+ * where it does not apply (phf_ph_energy_closed.c). */
+int phf_ph5_energy_closed_best(const phf_vec2 w[3], phf_real tol, phf_real floor_e, phf_real *e, phf_real *sa);
 
 #endif /* PHF_INTERNAL_PH_H */

@@ -51,7 +51,7 @@ typedef struct phf_ph5 {
     phf_real knum[3];   /* N(t) = Im(conj(w) w') = u v' - v u' (w = u + i v; Farouki's
                            curvature numerator) as degree-2 Bernstein coefficients, km:
                            kappa(t) = 2 N(t) / sigma(t)^2.  N is this polynomial in every
-                           formula of this header, src/phf_ph.c and src/phf_plan_sample.c;
+                           formula of this header, src/phf_ph*.c and src/phf_plan_sample.c;
                            the polynomial phf_verify.h builds is 2 N. */
     phf_real length;    /* total arc length, km (= s[5]) */
 } phf_ph5;
