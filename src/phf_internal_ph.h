@@ -104,7 +104,7 @@ static inline phf_vec2 phf_ph5_w_eval(const phf_vec2 w[3], phf_real t, phf_vec2 
 }
 
 /* PHF_OK when every number of the segment is finite, else
- * PHF_E_NONFINITE (phf_ph_eval.c). */
+ * PHF_E_NONFINITE (phf_ph_energy.c). */
 phf_status phf_ph5_seg_check(const phf_ph5 *seg);
 
 /* The preimage w = a t^2 + b t + c as two linear factors (phf_ph.c):

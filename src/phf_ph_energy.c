@@ -6,6 +6,26 @@
 #include "phf_internal_complex.h"
 #include "phf_internal_ph.h"
 
+/* ---- The segment's check (phf_internal_ph.h) ------------------------------ */
+
+/* Every number of a caller's segment finite (their consistency, all
+ * derived from w, is trusted: phf_ph.h).  Every function of the module
+ * that takes a segment checks it here; it lives in this file beside its
+ * busiest caller, energy_args (every segment of every plan evaluation). */
+phf_status phf_ph5_seg_check(const phf_ph5 *seg)
+{
+    int i;
+    if (!phf_v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length))
+        return PHF_E_NONFINITE;
+    for (i = 0; i < 6; ++i)
+        if (!phf_v2_isfinite(seg->p[i]) || !phf_isfinite(seg->s[i])) return PHF_E_NONFINITE;
+    for (i = 0; i < 5; ++i)
+        if (!phf_isfinite(seg->sigma[i])) return PHF_E_NONFINITE;
+    for (i = 0; i < 3; ++i)
+        if (!phf_isfinite(seg->knum[i])) return PHF_E_NONFINITE;
+    return PHF_OK;
+}
+
 /* ---- Bending energy: adaptive Gauss-Kronrod (7, 15) ------------------------ */
 
 /* Nodes and weights on [-1, 1] (QUADPACK qk15): xgk[1,3,5,7] are the

@@ -18,22 +18,6 @@ static phf_vec2 bezier5_point(const phf_vec2 p[6], phf_real t)
     return phf_bezier_casteljau(b, 6, t, NULL, NULL);
 }
 
-/* Every number of a caller's segment finite (their consistency, all
- * derived from w, is trusted: phf_ph.h). */
-phf_status phf_ph5_seg_check(const phf_ph5 *seg)
-{
-    int i;
-    if (!phf_v2_finite3(seg->w[0], seg->w[1], seg->w[2]) || !phf_isfinite(seg->length))
-        return PHF_E_NONFINITE;
-    for (i = 0; i < 6; ++i)
-        if (!phf_v2_isfinite(seg->p[i]) || !phf_isfinite(seg->s[i])) return PHF_E_NONFINITE;
-    for (i = 0; i < 5; ++i)
-        if (!phf_isfinite(seg->sigma[i])) return PHF_E_NONFINITE;
-    for (i = 0; i < 3; ++i)
-        if (!phf_isfinite(seg->knum[i])) return PHF_E_NONFINITE;
-    return PHF_OK;
-}
-
 /* What a fitness function samples: no arc length, no heading (no atan2);
  * the position and the tangent only when asked (else 0). */
 static void frame_unchecked(const phf_ph5 *seg, phf_real t, int with_pos, int with_tangent, phf_ph5_frame *o,
