@@ -24,7 +24,7 @@ phf_real phf_bpoly_eval(const phf_bpoly *p, phf_real t)
     phf_real b[PHF_BPOLY_MAX_DEGREE + 1];
     if (!readable(p)) return (phf_real)NAN;
     memcpy(b, p->c, (size_t)(p->degree + 1) * sizeof b[0]);
-    return phf_bern_casteljau(b, p->degree, t, NULL);
+    return phf_bern_casteljau(b, p->degree, t, 0, NULL);
 }
 
 /* Binomial coefficient as a real; exact for n <= 2 * PHF_BPOLY_MAX_DEGREE. */
@@ -116,13 +116,9 @@ void phf_bpoly_restrict(const phf_bpoly *p, phf_real t0, phf_real t1, phf_bpoly 
     /* NaN fails every comparison, so it is refused with the rest. */
     if (!readable(p) || !(t0 >= PHF_R(0.0) && t0 <= t1 && t1 <= PHF_R(1.0))) { out->degree = -1; return; }
     r = *p;
-    if (t1 < PHF_R(1.0)) {            /* r: the part over [0, t1] */
-        phf_real b[PHF_BPOLY_MAX_DEGREE + 1];
-        memcpy(b, p->c, (size_t)(p->degree + 1) * sizeof b[0]);
-        (void)phf_bern_casteljau(b, p->degree, t1, r.c);
-    }
-    /* then that part's over [t0 / t1, 1] */
-    if (t0 > PHF_R(0.0) && t1 > PHF_R(0.0)) (void)phf_bern_casteljau(r.c, r.degree, t0 / t1, NULL);
+    /* the part over [0, t1], then that part's over [t0 / t1, 1] */
+    if (t1 < PHF_R(1.0)) (void)phf_bern_casteljau(r.c, r.degree, t1, 1, NULL);
+    if (t0 > PHF_R(0.0) && t1 > PHF_R(0.0)) (void)phf_bern_casteljau(r.c, r.degree, t0 / t1, 0, NULL);
     *out = r;
 }
 

@@ -16,16 +16,28 @@
 #include "phf/phf_math.h"
 
 /* The degree-n polynomial b[0..n] (n >= 0) at t, in place: b becomes its
- * coefficients over [t, 1] (b[0] the value at t) and lo, when not NULL
- * (and not b), gets those over [0, t].  Returns the value at t. */
-static inline phf_real phf_bern_casteljau(phf_real *b, int n, phf_real t, phf_real *lo)
+ * coefficients over [t, 1], or with keep_left those over [0, t]; other,
+ * when not NULL (and not b), gets the other part's.  Returns the value at
+ * t.  Level k of the triangle overwrites b[0..n-k] from the front (keep
+ * the right part: b[0] is each level's first point) or b[k..n] from the
+ * back (keep the left part: b[n] is each level's last); the same products
+ * either way. */
+static inline phf_real phf_bern_casteljau(phf_real *b, int n, phf_real t, int keep_left, phf_real *other)
 {
     phf_real s = PHF_R(1.0) - t;
     int i, k;
-    if (lo) lo[0] = b[0];
+    if (keep_left) {
+        if (other) other[n] = b[n];
+        for (k = 1; k <= n; ++k) {
+            for (i = n; i >= k; --i) b[i] = s * b[i - 1] + t * b[i];
+            if (other) other[n - k] = b[n];
+        }
+        return b[n];
+    }
+    if (other) other[0] = b[0];
     for (k = 1; k <= n; ++k) {
         for (i = 0; i <= n - k; ++i) b[i] = s * b[i] + t * b[i + 1];
-        if (lo) lo[k] = b[0];
+        if (other) other[k] = b[0];
     }
     return b[0];
 }

@@ -14,7 +14,7 @@ phf_real phf_ph5_bern_eval(const phf_real *c, int n, phf_real t)
     phf_real b[6];
     int i;
     for (i = 0; i <= n; ++i) b[i] = c[i];
-    return phf_bern_casteljau(b, n, t, NULL);
+    return phf_bern_casteljau(b, n, t, 0, NULL);
 }
 
 /* ---- Layout -------------------------------------------------------------- */

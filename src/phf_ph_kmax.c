@@ -104,8 +104,8 @@ static void box_halve(const ph_box *b, ph_box *lo, ph_box *hi)
     phf_real tm = PHF_R(0.5) * (b->t0 + b->t1);
     memcpy(hi->n, b->n, sizeof hi->n);
     memcpy(hi->sg, b->sg, sizeof hi->sg);
-    (void)phf_bern_casteljau(hi->n, 2, PHF_R(0.5), lo->n);
-    (void)phf_bern_casteljau(hi->sg, 4, PHF_R(0.5), lo->sg);
+    (void)phf_bern_casteljau(hi->n, 2, PHF_R(0.5), 0, lo->n);
+    (void)phf_bern_casteljau(hi->sg, 4, PHF_R(0.5), 0, lo->sg);
     lo->t0 = b->t0; lo->t1 = tm; hi->t0 = tm; hi->t1 = b->t1;
     lo->depth = hi->depth = b->depth + 1;
 }
