@@ -141,6 +141,63 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
     return 0;
 }
 
+/* The zeros of w = a (t - z0)(t - z1) as phf_ph5_w_zeros makes them, q /
+ * a and c / q, and *ia = 1 / |a|^2; -1 if w is not quadratic. */
+static int closed_zeros(const phf_vec2 w[3], phf_vec2 *a, phf_real *ia, phf_vec2 z[2])
+{
+    phf_vec2 q, c;
+    phf_real aa, qq;
+    phf_ph5_w_factor(w, a, &q, &c);
+    aa = phf_v2_dot(*a, *a);
+    qq = phf_v2_dot(q, q);
+    if (!(aa > PHF_R(0.0)) || !(qq > PHF_R(0.0))) return -1;
+    *ia = PHF_R(1.0) / aa;
+    z[0] = phf_v2_scale(phf_v2(q.x * a->x + q.y * a->y, q.y * a->x - q.x * a->y), *ia);
+    z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
+    return 0;
+}
+
+/* The partial fractions of one pole p off the real axis (energy_closed),
+ * A = 1/(p - o) and v = 1/(p - conj o) its reciprocal distances, ia = 1 /
+ * |a|^2: adds the pole's real terms to *total and the |.|_1 bound of their
+ * rounding to *sa; *kap = 2 Re c1 (the pair's coefficient of s / P),
+ * *kapa its bound, *lq = |(p - 1)/p|^2.  -1 if p is real. */
+static int pole_terms(phf_vec2 p, phf_vec2 A, phf_vec2 v, phf_real ia, phf_real *total, phf_real *sa,
+                      phf_real *kap, phf_real *kapa, phf_real *lq)
+{
+    phf_vec2 u, uv, k, s, c2, c1, r, rs, pq;
+    phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp, nc1;
+    if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
+    mu = PHF_R(-0.5) / p.y;                     /* u = i mu: its products by hand */
+    u = phf_v2(PHF_R(0.0), mu);
+    uv = phf_v2(-mu * v.y, mu * v.x);
+    k = phf_v2_scale(phf_cx_mul(A, uv), ia);
+    s = phf_v2(v.x, v.y + mu);
+    c2 = phf_cx_mul(phf_v2_sub(A, phf_v2_scale(s, PHF_R(3.0))), k);      /* -c2 */
+    c1 = phf_v2_add(phf_v2_scale(phf_cx_mul(A, A), PHF_R(2.0)), phf_cx_mul(A, s));
+    c1 = phf_v2_sub(c1, phf_v2_scale(phf_v2_sub(phf_cx_mul(v, v), phf_v2(mu * mu, PHF_R(0.0))), PHF_R(6.0)));
+    c1 = phf_cx_mul(phf_v2_sub(c1, phf_v2_scale(uv, PHF_R(7.0))), k);
+    pq = phf_cx_mul(phf_v2(p.x - PHF_R(1.0), p.y), phf_v2(p.x, -p.y)); /* (p - 1) conj p */
+    pp = phf_v2_dot(pq, pq);                   /* |p (1 - p)|^2 as well */
+    r = phf_cx_mul(phf_v2(p.x, -p.y), phf_v2(PHF_R(1.0) - p.x, p.y));  /* 1 / (p (1 - p)) */
+    r = phf_v2_scale(r, PHF_R(1.0) / pp);
+    rs = phf_cx_mul(phf_v2(PHF_R(2.0) * p.x - PHF_R(1.0), PHF_R(2.0) * p.y), r);
+    t3 = PHF_R(0.5) * phf_cx_mul(k, phf_cx_mul(r, rs)).x;                /* -c3/2 = k/2 */
+    t2 = phf_cx_mul(c2, r).x;
+    th = phf_atan2(pq.y, pq.x);
+    *total += t3 + t2 - c1.y * th;
+    /* The rounding of each term is relative to the moduli of the
+     * complex numbers it is made of, not to its real part (a large
+     * product may have a small real part): |.|_1 bounds of those. */
+    nA = phf_cx_l1(A); ns = phf_cx_l1(s); nu = phf_cx_l1(u); nv = phf_cx_l1(v); nk = phf_cx_l1(k); nr = phf_cx_l1(r);
+    nc1 = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
+    *sa += nk * nr * (PHF_R(0.5) * phf_cx_l1(rs) + nA + PHF_R(3.0) * ns) + nc1 * phf_fabs(th);
+    *kap = PHF_R(2.0) * c1.x;
+    *kapa = PHF_R(2.0) * nc1;
+    *lq = pp / (phf_v2_dot(p, p) * phf_v2_dot(p, p));
+    return 0;
+}
+
 /* With w = a (t - z1)(t - z2), the density on the real line is the rational
  * function 4 N^2 / sigma^3 = -(w' wb - w wb')^2 / (w wb)^3, wb(t) =
  * conj(a) (t - conj z1)(t - conj z2), with triple poles at z1, z2 and their
@@ -165,17 +222,10 @@ static int energy_near_axis(phf_vec2 z, phf_vec2 o, phf_real c, phf_real *e, phf
  * much nearer the real axis than [0, 1] (below), or a non-finite value. */
 static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, phf_real *sum_abs)
 {
-    phf_vec2 a, q, c, z[2], A, v;
-    phf_real aa, ia, qq, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2], dz[2];
+    phf_vec2 a, z[2], A, v;
+    phf_real ia, total = PHF_R(0.0), sa = PHF_R(0.0), kap[2], kapa[2], lq[2], lg, tlog, ne[2], nsa[2], dz[2];
     int i, near[2];
-    phf_ph5_w_factor(w, &a, &q, &c);
-    aa = phf_v2_dot(a, a);
-    qq = phf_v2_dot(q, q);
-    if (!(aa > PHF_R(0.0)) || !(qq > PHF_R(0.0))) return -1;
-    ia = PHF_R(1.0) / aa;
-    /* the zeros as in phf_ph5_w_zeros: q / a and c / q */
-    z[0] = phf_v2_scale(phf_v2(q.x * a.x + q.y * a.y, q.y * a.x - q.x * a.y), ia);
-    z[1] = phf_v2_scale(phf_v2(c.x * q.x + c.y * q.y, c.y * q.x - c.x * q.y), PHF_R(1.0) / qq);
+    if (closed_zeros(w, &a, &ia, z) != 0) return -1;
     /* A zero much nearer the real axis than [0, 1] (|y| < 0.01 (|y| +
      * dist(x, [0, 1]))): the terms below then cancel beyond what the bound
      * accepts (paper pose 4: 4121 of 4127 such segments refused), so its
@@ -195,39 +245,8 @@ static int energy_closed(const phf_vec2 w[3], int all_near, phf_real *energy, ph
      * wherever a pole is far. */
     A = cx_inv(phf_v2_sub(z[0], z[1]));
     v = cx_inv(phf_v2(z[0].x - z[1].x, z[0].y + z[1].y));
-    for (i = 0; i < 2; ++i, A = phf_v2(-A.x, -A.y), v.x = -v.x) {
-        phf_vec2 p = z[i], u, uv, k, s, c2, c1, r, rs, pq;
-        phf_real t3, t2, th, nA, ns, nu, nv, nk, nr, mu, pp, nc1;
-        if (near[i]) continue;
-        if (!(phf_fabs(p.y) > PHF_R(0.0))) return -1;
-        mu = PHF_R(-0.5) / p.y;                     /* u = i mu: its products by hand */
-        u = phf_v2(PHF_R(0.0), mu);
-        uv = phf_v2(-mu * v.y, mu * v.x);
-        k = phf_v2_scale(phf_cx_mul(A, uv), ia);
-        s = phf_v2(v.x, v.y + mu);
-        c2 = phf_cx_mul(phf_v2_sub(A, phf_v2_scale(s, PHF_R(3.0))), k);      /* -c2 */
-        c1 = phf_v2_add(phf_v2_scale(phf_cx_mul(A, A), PHF_R(2.0)), phf_cx_mul(A, s));
-        c1 = phf_v2_sub(c1, phf_v2_scale(phf_v2_sub(phf_cx_mul(v, v), phf_v2(mu * mu, PHF_R(0.0))), PHF_R(6.0)));
-        c1 = phf_cx_mul(phf_v2_sub(c1, phf_v2_scale(uv, PHF_R(7.0))), k);
-        pq = phf_cx_mul(phf_v2(p.x - PHF_R(1.0), p.y), phf_v2(p.x, -p.y)); /* (p - 1) conj p */
-        pp = phf_v2_dot(pq, pq);                   /* |p (1 - p)|^2 as well */
-        r = phf_cx_mul(phf_v2(p.x, -p.y), phf_v2(PHF_R(1.0) - p.x, p.y));  /* 1 / (p (1 - p)) */
-        r = phf_v2_scale(r, PHF_R(1.0) / pp);
-        rs = phf_cx_mul(phf_v2(PHF_R(2.0) * p.x - PHF_R(1.0), PHF_R(2.0) * p.y), r);
-        t3 = PHF_R(0.5) * phf_cx_mul(k, phf_cx_mul(r, rs)).x;                /* -c3/2 = k/2 */
-        t2 = phf_cx_mul(c2, r).x;
-        th = phf_atan2(pq.y, pq.x);
-        total += t3 + t2 - c1.y * th;
-        /* The rounding of each term is relative to the moduli of the
-         * complex numbers it is made of, not to its real part (a large
-         * product may have a small real part): |.|_1 bounds of those. */
-        nA = phf_cx_l1(A); ns = phf_cx_l1(s); nu = phf_cx_l1(u); nv = phf_cx_l1(v); nk = phf_cx_l1(k); nr = phf_cx_l1(r);
-        nc1 = nk * (PHF_R(2.0) * nA * nA + nA * ns + PHF_R(6.0) * (nu * nu + nv * nv) + PHF_R(7.0) * nu * nv);
-        sa += nk * nr * (PHF_R(0.5) * phf_cx_l1(rs) + nA + PHF_R(3.0) * ns) + nc1 * phf_fabs(th);
-        kap[i] = PHF_R(2.0) * c1.x;        /* the pair's coefficient of s / P */
-        kapa[i] = PHF_R(2.0) * nc1;
-        lq[i] = pp / (phf_v2_dot(p, p) * phf_v2_dot(p, p));   /* |(p - 1)/p|^2 */
-    }
+    for (i = 0; i < 2; ++i, A = phf_v2(-A.x, -A.y), v.x = -v.x)
+        if (!near[i] && pole_terms(z[i], A, v, ia, &total, &sa, &kap[i], &kapa[i], &lq[i]) != 0) return -1;
     /* The coefficients kap of s / P of the two pairs (2 Re c1 from the
      * partial fractions, alpha_2 from energy_near_axis) cancel, as the
      * density decays like t^-8: kap0 ln r0 / 2 + kap1 ln r1 / 2 with r =
