@@ -251,6 +251,49 @@ static phf_real turning_floor_margin(phf_vec2 w0, phf_vec2 w2, phf_vec2 disc)
     return m < (phf_real)HUGE_VAL ? m : (phf_real)HUGE_VAL;
 }
 
+/* Where pairs_safe cannot vouch for every candidate's build, all four are
+ * built first (preimage_safe), so that the statuses stay those of
+ * building all four: the first failure, else PHF_OK with both pairs'
+ * roots taken (rooted) and w[] made. */
+static phf_status build_if_unvouched(hermite_base *h, const phf_vec2 disc[2], phf_vec2 w[4][3], int rooted[2],
+                                     phf_ph5 *tmp)
+{
+    int k;
+    if (pairs_safe(h, disc)) return PHF_OK;
+    for (k = 0; k < 4; ++k) {
+        phf_status st;
+        h->root[k / 2] = phf_cx_sqrt(disc[k / 2]);
+        hermite_w(h, k, w[k]);
+        if (!preimage_safe(h->p0, w[k]) && (st = hermite_one(h, k, tmp)) != PHF_OK) return st;
+    }
+    rooted[0] = rooted[1] = 1;
+    return PHF_OK;
+}
+
+/* The rule on the candidates whose turning is known (in their fixed
+ * order): the least turning, ties (close_rel) to the least bending energy
+ * (made in *tmp, each at most once), then the first.  The winner's index. */
+static int hermite_rule(const hermite_base *h, const phf_real turn[4], const int known[4], phf_ph5 *tmp,
+                        phf_ph5_energy_scratch *scratch)
+{
+    phf_real ebest = PHF_R(-1.0);
+    int k, best = -1;
+    for (k = 0; k < 4; ++k) {
+        if (!known[k]) continue;
+        if (best < 0) {
+            best = k;
+        } else if (close_rel(turn[k], turn[best], PHF_R(1e-12))) {
+            phf_real ek = energy_or_huge(h, k, tmp, scratch);
+            if (ebest < PHF_R(0.0)) ebest = energy_or_huge(h, best, tmp, scratch);
+            if (ek < ebest && !close_rel(ek, ebest, PHF_R(0.0))) { best = k; ebest = ek; }
+        } else if (turn[k] < turn[best]) {
+            best = k;
+            ebest = PHF_R(-1.0);
+        }
+    }
+    return best;
+}
+
 /* The least total turning, then the least bending energy, then the first
  * (phf_ph5_hermite), with as few exact turnings as that rule allows.
  *
@@ -280,21 +323,14 @@ static phf_status hermite_pick(hermite_base *h, phf_ph5 *out, phf_ph5_energy_scr
 {
     phf_ph5 tmp;
     phf_vec2 w[4][3], disc[2];
-    phf_real turn[4], cut = -(phf_real)HUGE_VAL, ebest = PHF_R(-1.0), least = (phf_real)HUGE_VAL;
+    phf_real turn[4], cut = -(phf_real)HUGE_VAL, least = (phf_real)HUGE_VAL;
     phf_real dist, d0, arg02 = PHF_R(0.0);
     int known[4] = { 0, 0, 0, 0 }, rooted[2] = { 0, 0 };
-    int i, j, k, pass, lead, best = -1;
+    int i, j, k, pass, lead;
+    phf_status st;
     disc[0] = hermite_disc(h, 0);
     disc[1] = hermite_disc(h, 1);
-    if (!pairs_safe(h, disc)) {
-        for (k = 0; k < 4; ++k) {
-            phf_status st;
-            h->root[k / 2] = phf_cx_sqrt(disc[k / 2]);
-            hermite_w(h, k, w[k]);
-            if (!preimage_safe(h->p0, w[k]) && (st = hermite_one(h, k, &tmp)) != PHF_OK) return st;
-        }
-        rooted[0] = rooted[1] = 1;
-    }
+    if ((st = build_if_unvouched(h, disc, w, rooted, &tmp)) != PHF_OK) return st;
     d0 = phf_atan2(phf_v2_cross(h->w0, h->sq1), phf_v2_dot(h->w0, h->sq1));   /* arg_of_ends of pair 0 */
     dist = phf_fabs(d0);
     /* The pair of the lower floor (pair 0 on a tie) first, measured
@@ -323,20 +359,7 @@ static phf_status hermite_pick(hermite_base *h, phf_ph5 *out, phf_ph5_energy_scr
             if (turn[k] < least) least = turn[k];
         }
     }
-    for (k = 0; k < 4; ++k) {                 /* the rule, on the computed ones */
-        if (!known[k]) continue;
-        if (best < 0) {
-            best = k;
-        } else if (close_rel(turn[k], turn[best], PHF_R(1e-12))) {
-            phf_real ek = energy_or_huge(h, k, &tmp, scratch);
-            if (ebest < PHF_R(0.0)) ebest = energy_or_huge(h, best, &tmp, scratch);
-            if (ek < ebest && !close_rel(ek, ebest, PHF_R(0.0))) { best = k; ebest = ek; }
-        } else if (turn[k] < turn[best]) {
-            best = k;
-            ebest = PHF_R(-1.0);
-        }
-    }
-    return hermite_one(h, best, out);
+    return hermite_one(h, hermite_rule(h, turn, known, &tmp, scratch), out);
 }
 
 phf_status phf_ph5_hermite(phf_vec2 p0, phf_real theta0, phf_real m0,
