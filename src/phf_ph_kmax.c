@@ -126,6 +126,41 @@ static void box_at(const phf_ph5 *seg, const unsigned char *path, int depth, ph_
     }
 }
 
+static phf_status kmax_args(const phf_ph5 *seg, phf_real rtol, const phf_ph5_kmax *out)
+{
+    phf_status st;
+    if (!seg || !out) return PHF_E_NULL;
+    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
+    if ((st = phf_ph5_seg_check(seg)) != PHF_OK) return st;
+    if (!(rtol >= PHF_R(1e-12) && rtol <= PHF_R(1.0))) return PHF_E_BAD_ARG;
+    if (!(seg->length > PHF_R(0.0))) return PHF_E_DEGENERATE;
+    return PHF_OK;
+}
+
+/* How much (relative) the rounding margins alone inflate a box's bound
+ * however small the box, shi the largest sigma on it (0: unknown): when
+ * sigma is tiny all over it (a near-cusp) halving cannot help any more. */
+static phf_real margin_floor(phf_real shi, phf_real nscale, phf_real value, phf_real atol, phf_real rtol)
+{
+    return shi > PHF_R(0.0)
+        ? PHF_R(2.0) * PH_ROUND * nscale / shi + PHF_R(2.0) * PH_ROUND * nscale / (shi * shi * (value + atol))
+        : PHF_R(2.0) * rtol;
+}
+
+/* The next box of the depth-first order after a leaf b: the right half of
+ * the deepest left turn on its path (path and *pending updated, b
+ * remade); 0 when there is none. */
+static int next_right_half(const phf_ph5 *seg, unsigned char *path, int *pending, ph_box *b)
+{
+    int d = b->depth;
+    while (d > 0 && path[d - 1]) --d;
+    if (d == 0) return 0;
+    path[d - 1] = 1;
+    --*pending;
+    box_at(seg, path, d, b);
+    return 1;
+}
+
 /* Depth-first branch and bound over the bisection tree, left half first.
  * Only the current box and its path are kept: the right half of a box is
  * recomputed from the root when its turn comes (at most PH_KMAX_DEPTH
@@ -138,11 +173,7 @@ phf_status phf_ph5_max_curvature(const phf_ph5 *seg, phf_real rtol, phf_ph5_kmax
     phf_real nscale, atol;
     phf_status st;
     int pending, converged = 1, i;
-    if (!seg || !out) return PHF_E_NULL;
-    if (!phf_isfinite(rtol)) return PHF_E_NONFINITE;
-    if ((st = phf_ph5_seg_check(seg)) != PHF_OK) return st;
-    if (!(rtol >= PHF_R(1e-12) && rtol <= PHF_R(1.0))) return PHF_E_BAD_ARG;
-    if (!(seg->length > PHF_R(0.0))) return PHF_E_DEGENERATE;
+    if ((st = kmax_args(seg, rtol, out)) != PHF_OK) return st;
     atol = rtol / seg->length;
     nscale = PHF_R(0.0);
     for (i = 0; i < 3; ++i) nscale = phf_max(nscale, phf_v2_dot(seg->w[i], seg->w[i]));
@@ -153,40 +184,22 @@ phf_status phf_ph5_max_curvature(const phf_ph5 *seg, phf_real rtol, phf_ph5_kmax
     seed_values(seg, &r);
     pending = 0;              /* right halves still to visit: one per 0 in path */
     for (;;) {                /* bounded: each box is visited once, < 4096 of them */
-        phf_real shi, ub = box_bound(&b, nscale, &shi), floor_rel;
-        int leaf = 1;
+        phf_real shi, ub = box_bound(&b, nscale, &shi);
         ++r.intervals;
-        if (ub <= r.value * (PHF_R(1.0) + rtol) + atol) {        /* pruned */
-            if (ub > r.bound) r.bound = ub;
-        } else {
-            /* The rounding margins alone inflate the bound by at least this
-             * much (relative) however small the box: when sigma is tiny all
-             * over it (a near-cusp) halving cannot help any more. */
-            floor_rel = shi > PHF_R(0.0)
-                ? PHF_R(2.0) * PH_ROUND * nscale / shi
-                  + PHF_R(2.0) * PH_ROUND * nscale / (shi * shi * (r.value + atol))
-                : PHF_R(2.0) * rtol;
-            if (b.depth >= PH_KMAX_DEPTH || r.intervals + pending >= PH_KMAX_MAX_INTERVALS
-                || floor_rel > rtol) {
-                converged = 0;                                    /* give up on it */
-                if (ub > r.bound) r.bound = ub;
-            } else {                                              /* halve, go left */
-                box_halve(&b, &lo, &hi);
+        if (!(ub <= r.value * (PHF_R(1.0) + rtol) + atol)) {     /* not pruned */
+            if (b.depth < PH_KMAX_DEPTH && r.intervals + pending < PH_KMAX_MAX_INTERVALS
+                && !(margin_floor(shi, nscale, r.value, atol, rtol) > rtol)) {
+                box_halve(&b, &lo, &hi);                          /* halve, go left */
                 box_ends(&lo, &r);
                 path[b.depth] = 0;
                 b = lo;
                 ++pending;
-                leaf = 0;
+                continue;
             }
+            converged = 0;                                        /* give up on it */
         }
-        if (leaf) {           /* next: the right half of the deepest left turn */
-            int d = b.depth;
-            while (d > 0 && path[d - 1]) --d;
-            if (d == 0) break;
-            path[d - 1] = 1;
-            --pending;
-            box_at(seg, path, d, &b);
-        }
+        if (ub > r.bound) r.bound = ub;
+        if (!next_right_half(seg, path, &pending, &b)) break;
     }
     if (r.bound < r.value) r.bound = r.value;
     *out = r;
