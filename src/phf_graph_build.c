@@ -55,13 +55,63 @@ static int pose_blocked(const phf_threat_map *map, phf_vec2 p, phf_real rs)
     return !segment_free(map, p, p, rs);
 }
 
+/* The vertices: start, goal, the lead points rho beyond the start and
+ * short of the goal along their headings, then the candidates. */
+static void graph_vertices(phf_graph *g, phf_vec2 lead_out, phf_vec2 lead_in)
+{
+    int i;
+    fixed_vertex(&g->vertex[V_START], g->start, PHF_VERTEX_START);
+    fixed_vertex(&g->vertex[V_GOAL], g->goal, PHF_VERTEX_GOAL);
+    fixed_vertex(&g->vertex[V_LEAD_OUT], lead_out, PHF_VERTEX_LEAD_OUT);
+    fixed_vertex(&g->vertex[V_LEAD_IN], lead_in, PHF_VERTEX_LEAD_IN);
+    for (i = 0; i < g->cand.n; ++i) g->vertex[V_FIRST_CANDIDATE + i] = g->cand.c[i];
+}
+
+/* The cost of the free edge i-j (i < j) between a and b: Eq. 19 and the
+ * turns at the lead points (a leg of zero length turns nothing). */
+static phf_real edge_cost(const phf_threat_map *map, const phf_graph *g, phf_real rho, int i, int j, phf_vec2 a,
+                          phf_vec2 b)
+{
+    const phf_graph_params *params = &g->params;
+    phf_real c = segment_cost(map, params, a, b);
+    if (i == V_LEAD_OUT && phf_v2_norm(phf_v2_sub(b, a)) > PHF_R(0.0))
+        c += params->w_turn * rho * turn_angle(g->start_heading, phf_v2_sub(b, a));
+    if (j == V_LEAD_IN || i == V_LEAD_IN) {
+        phf_vec2 d = j == V_LEAD_IN ? phf_v2_sub(b, a) : phf_v2_sub(a, b);
+        if (phf_v2_norm(d) > PHF_R(0.0)) c += params->w_turn * rho * turn_angle(g->goal_heading, d);
+    }
+    return c;
+}
+
+/* The symmetric cost matrix of the n vertices: 0 on the diagonal, the
+ * start and goal joined to their lead points only, every other pair by a
+ * free straight edge or none (PHF_GRAPH_NO_EDGE). */
+static void graph_costs(const phf_threat_map *map, phf_graph *g, int n, phf_real rho)
+{
+    phf_real rs = g->params.safety_radius;
+    int i, j;
+    for (i = 0; i < n * n; ++i) g->cost[i] = PHF_GRAPH_NO_EDGE;
+    for (i = 0; i < n; ++i) g->cost[i * n + i] = PHF_R(0.0);
+    g->cost[V_START * n + V_LEAD_OUT] = g->cost[V_LEAD_OUT * n + V_START] =
+        segment_cost(map, &g->params, g->start, g->vertex[V_LEAD_OUT].p);
+    g->cost[V_LEAD_IN * n + V_GOAL] = g->cost[V_GOAL * n + V_LEAD_IN] =
+        segment_cost(map, &g->params, g->vertex[V_LEAD_IN].p, g->goal);
+    for (i = V_LEAD_OUT; i < n; ++i) {
+        for (j = i + 1; j < n; ++j) {
+            phf_vec2 a = g->vertex[i].p, b = g->vertex[j].p;
+            if (!segment_free(map, a, b, rs)) continue;
+            g->cost[i * n + j] = g->cost[j * n + i] = edge_cost(map, g, rho, i, j, a, b);
+        }
+    }
+}
+
 phf_status phf_graph_build(const phf_threat_map *map, const phf_graph_params *params, phf_vec2 start,
                            phf_real start_heading, phf_vec2 goal, phf_real goal_heading, phf_graph *g)
 {
     phf_status st;
     phf_real rho, rs, cs, ss, cg, sg;
     phf_vec2 lead_out, lead_in;
-    int i, j, n;
+    int n;
     if (map == NULL || params == NULL || g == NULL) return PHF_E_NULL;
     g->n = 0;
     st = phf_threat_map_validate(map);
@@ -89,34 +139,8 @@ phf_status phf_graph_build(const phf_threat_map *map, const phf_graph_params *pa
     g->goal = goal;
     g->start_heading = start_heading;
     g->goal_heading = goal_heading;
-    fixed_vertex(&g->vertex[V_START], start, PHF_VERTEX_START);
-    fixed_vertex(&g->vertex[V_GOAL], goal, PHF_VERTEX_GOAL);
-    fixed_vertex(&g->vertex[V_LEAD_OUT], lead_out, PHF_VERTEX_LEAD_OUT);
-    fixed_vertex(&g->vertex[V_LEAD_IN], lead_in, PHF_VERTEX_LEAD_IN);
-    for (i = 0; i < g->cand.n; ++i) g->vertex[V_FIRST_CANDIDATE + i] = g->cand.c[i];
-
-    for (i = 0; i < n * n; ++i) g->cost[i] = PHF_GRAPH_NO_EDGE;
-    for (i = 0; i < n; ++i) g->cost[i * n + i] = PHF_R(0.0);
-    g->cost[V_START * n + V_LEAD_OUT] = g->cost[V_LEAD_OUT * n + V_START] =
-        segment_cost(map, params, start, lead_out);
-    g->cost[V_LEAD_IN * n + V_GOAL] = g->cost[V_GOAL * n + V_LEAD_IN] =
-        segment_cost(map, params, lead_in, goal);
-    for (i = V_LEAD_OUT; i < n; ++i) {
-        for (j = i + 1; j < n; ++j) {
-            phf_vec2 a = g->vertex[i].p, b = g->vertex[j].p;
-            phf_real c;
-            if (!segment_free(map, a, b, rs)) continue;
-            c = segment_cost(map, params, a, b);
-            /* Turns at the lead points (a leg of zero length turns nothing). */
-            if (i == V_LEAD_OUT && phf_v2_norm(phf_v2_sub(b, a)) > PHF_R(0.0))
-                c += params->w_turn * rho * turn_angle(start_heading, phf_v2_sub(b, a));
-            if (j == V_LEAD_IN || i == V_LEAD_IN) {
-                phf_vec2 d = j == V_LEAD_IN ? phf_v2_sub(b, a) : phf_v2_sub(a, b);
-                if (phf_v2_norm(d) > PHF_R(0.0)) c += params->w_turn * rho * turn_angle(goal_heading, d);
-            }
-            g->cost[i * n + j] = g->cost[j * n + i] = c;
-        }
-    }
+    graph_vertices(g, lead_out, lead_in);
+    graph_costs(map, g, n, rho);
     g->n = n;
     return PHF_OK;
 }
