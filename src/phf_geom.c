@@ -900,6 +900,25 @@ typedef struct viol_run {
     unsigned on[VIOL_WORDS];
 } viol_run;
 
+/* The candidates of viol_curve: the rectangles whose bit is set in
+ * cand_mask, their worst penetrations zeroed; *reach becomes r plus the
+ * largest rounding allowance among them (a box that far from a rectangle
+ * holds only points whose computed distance is >= r).  Returns their
+ * number. */
+static int viol_candidates(const phf_threat_map *map, const unsigned *cand_mask, phf_real r, phf_real curve_slack,
+                           short *cand, phf_real *worst, phf_real *reach)
+{
+    int k, n_cand = 0;
+    *reach = r;
+    for (k = 0; k < map->n_rects; ++k)
+        if (cand_mask[k / 32] & (1u << (k % 32))) {
+            *reach = phf_max(*reach, r + rect_allowance(&map->rect[k], curve_slack));
+            worst[n_cand] = PHF_R(0.0);
+            cand[n_cand++] = (short)k;
+        }
+    return n_cand;
+}
+
 /* The violation of the inscribed polyline of n_chords chords against the
  * rectangles whose bit is set in cand_mask (bits over the map's rectangles)
  * and, when area_on, of its vertices against the area with margin; the
@@ -912,21 +931,13 @@ static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, i
     short cand[PHF_MAX_OBSTACLES];
     power_curve pc;
     phf_vec2 bend;
-    phf_real curve_slack = allowance(ctrl, n, NULL, 0), reach = r, area_floor;
-    phf_real inv_n = PHF_R(1.0) / (phf_real)n_chords;
-    int k, top = 1, n_cand = 0;
+    phf_real reach, area_floor, inv_n = PHF_R(1.0) / (phf_real)n_chords;
+    int k, top = 1, n_cand;
     out->rect_worst = PHF_R(0.0);
     out->rect_total = PHF_R(0.0);
     out->rect = -1;
     out->area_worst = PHF_R(0.0);
-    for (k = 0; k < map->n_rects; ++k)
-        if (cand_mask[k / 32] & (1u << (k % 32))) {
-            /* r plus the largest rounding allowance: a box that far from a
-             * rectangle holds only points whose computed distance is >= r. */
-            reach = phf_max(reach, r + rect_allowance(&map->rect[k], curve_slack));
-            worst[n_cand] = PHF_R(0.0);
-            cand[n_cand++] = (short)k;
-        }
+    n_cand = viol_candidates(map, cand_mask, r, allowance(ctrl, n, NULL, 0), cand, worst, &reach);
     if (n_cand == 0 && !area_on) return;
     reach *= reach;
     area_floor = margin + allowance(ctrl, n, map->area, 4);
