@@ -1035,16 +1035,54 @@ phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
  * dismiss, and its in_area only the curves that curve_in_area passes at
  * once: neither changes a verdict or the budget.  The frame stays small
  * (the branch and bound below it is large). */
+/* The area part of the screen: 1 unless curve_in_area proves the curve
+ * inside with margin; first from the control points' box b (the least
+ * slack of the control points is that of the box's sides, rounding being
+ * monotone, its allowance the points' magnitude mag and the area's). */
+static int area_unproven(const phf_threat_map *map, const phf_vec2 *ctrl, int n, const phf_box *b, phf_real mag,
+                         phf_real margin, int max_depth)
+{
+    phf_curve_check cc;
+    phf_real lb = phf_box_area_slack(map, b);
+    phf_real area_mag = phf_max(phf_max(mag, phf_max(phf_fabs(map->area[0]), phf_fabs(map->area[1]))),
+                                phf_max(phf_fabs(map->area[2]), phf_fabs(map->area[3])));
+    if (lb - ALLOWANCE_REL * area_mag >= margin) return 0;
+    curve_in_area(map, ctrl, n, margin, max_depth, &cc);
+    return cc.verdict != PHF_VERDICT_CLEAR;
+}
+
+/* The rectangles of the screen, near[0..n_near-1] (NULL: all of them) in
+ * index order: each one the box test, the end points and the branch and
+ * bound (one shared budget) cannot prove at least r from the curve gets
+ * its bit in cand.  Returns 1 if any did. */
+static int rects_unproven(const phf_threat_map *map, const phf_vec2 *ctrl, int n, const phf_box *b, phf_real slack,
+                          phf_real r, int max_depth, const short *near, int n_near, unsigned *cand)
+{
+    int i, k, pieces = 0, any = 0;
+    memset(cand, 0, VIOL_WORDS * sizeof *cand);
+    for (k = 0; k < (near ? n_near : map->n_rects); ++k) {
+        const phf_rect *rc;
+        i = near ? near[k] : k;
+        rc = &map->rect[i];
+        if (box_dismisses(b, rc, slack, r)) continue;
+        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n - 1], rc) < r) &&
+            rect_search_clear(ctrl, n, b, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
+            continue;
+        cand[i / 32] |= 1u << (i % 32);
+        any = 1;
+    }
+    return any;
+}
+
 phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
                                          phf_real margin, int max_depth, int n_chords, const phf_curve_region *reg,
                                          int *clear, phf_violation *out)
 {
     unsigned cand[VIOL_WORDS];
-    phf_curve_check cc;
-    phf_real slack, mag;
+    phf_real mag;
     phf_box b;
     const short *near = NULL;
-    int i, k, pieces = 0, area_on = 0, any = 0, n_near = 0;
+    int area_on = 0, any, n_near = 0;
     phf_status st;
     if (!clear || !out) return PHF_E_NULL;
     *clear = 0;
@@ -1061,31 +1099,9 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     } else {
         reg = NULL;
     }
-    if (!reg || !reg->in_area) {
-        /* curve_in_area's first test from the box: the least slack of the
-         * control points is that of the box's sides (rounding is
-         * monotone), its allowance the points' and the area's magnitude. */
-        phf_real lb = phf_box_area_slack(map, &b);
-        phf_real area_mag = phf_max(phf_max(mag, phf_max(phf_fabs(map->area[0]), phf_fabs(map->area[1]))),
-                                    phf_max(phf_fabs(map->area[2]), phf_fabs(map->area[3])));
-        if (!(lb - ALLOWANCE_REL * area_mag >= margin)) {
-            curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
-            area_on = cc.verdict != PHF_VERDICT_CLEAR;
-        }
-    }
-    memset(cand, 0, sizeof cand);
-    slack = ALLOWANCE_REL * mag;                        /* allowance(ctrl, n_ctrl, NULL, 0) */
-    for (k = 0; k < (near ? n_near : map->n_rects); ++k) {
-        const phf_rect *rc;
-        i = near ? near[k] : k;
-        rc = &map->rect[i];
-        if (box_dismisses(&b, rc, slack, r)) continue;
-        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r) &&
-            rect_search_clear(ctrl, n_ctrl, &b, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
-            continue;
-        cand[i / 32] |= 1u << (i % 32);
-        any = 1;
-    }
+    if (!reg || !reg->in_area) area_on = area_unproven(map, ctrl, n_ctrl, &b, mag, margin, max_depth);
+    /* slack: allowance(ctrl, n_ctrl, NULL, 0) */
+    any = rects_unproven(map, ctrl, n_ctrl, &b, ALLOWANCE_REL * mag, r, max_depth, near, n_near, cand);
     *clear = !area_on && !any;
     if (*clear) {
         out->rect_worst = out->rect_total = out->area_worst = PHF_R(0.0);
