@@ -34,26 +34,10 @@ PHF_WARN_UNUSED phf_status phf_ph5_bending_energy_quad_ws(const phf_ph5 *seg, ph
 /* The end data of a Hermite segment (phf_ph5_hermite) or a triarc
  * (phf_g2_triarc): PHF_E_NONFINITE unless every number is finite,
  * PHF_E_BAD_ARG unless both speeds m0, m1 are > 0, PHF_E_DEGENERATE when
- * the chord is not longer than 1e-12 max(1, |p0|, |p1|), else PHF_OK.
- * Inline: the planner checks every segment of every evaluation. */
-static inline phf_status phf_ph5_ends_check(phf_vec2 p0, phf_real theta0, phf_real m0,
-                                            phf_vec2 p1, phf_real theta1, phf_real m1)
-{
-    phf_real scale;
-    if (!phf_v2_isfinite(p0) || !phf_v2_isfinite(p1) || !phf_isfinite(theta0)
-        || !phf_isfinite(theta1) || !phf_isfinite(m0) || !phf_isfinite(m1))
-        return PHF_E_NONFINITE;
-    if (!(m0 > PHF_R(0.0)) || !(m1 > PHF_R(0.0))) return PHF_E_BAD_ARG;
-    /* Without a square root where the chord is clearly long enough: |dp| >=
-     * its largest component, and max(1, |p0|, |p1|) <= 1 + |p0|_1 + |p1|_1
-     * (the factor 2 covers the rounding of both tests). */
-    if (phf_max(phf_fabs(p1.x - p0.x), phf_fabs(p1.y - p0.y))
-        > PHF_R(2e-12) * (PHF_R(1.0) + phf_fabs(p0.x) + phf_fabs(p0.y) + phf_fabs(p1.x) + phf_fabs(p1.y)))
-        return PHF_OK;
-    scale = phf_max(PHF_R(1.0), phf_max(phf_v2_norm(p0), phf_v2_norm(p1)));
-    if (!(phf_v2_norm(phf_v2_sub(p1, p0)) > PHF_R(1e-12) * scale)) return PHF_E_DEGENERATE;
-    return PHF_OK;
-}
+ * the chord is not longer than 1e-12 max(1, |p0|, |p1|), else PHF_OK
+ * (phf_ph.c). */
+phf_status phf_ph5_ends_check(phf_vec2 p0, phf_real theta0, phf_real m0, phf_vec2 p1, phf_real theta1,
+                              phf_real m1);
 
 /* phf_ph5_hermite with *scratch (not NULL) for the bending energies of
  * tied candidates. */

@@ -80,6 +80,24 @@ phf_status phf_ph5_from_preimage(phf_vec2 p0, phf_vec2 w0, phf_vec2 w1, phf_vec2
     return PHF_OK;
 }
 
+phf_status phf_ph5_ends_check(phf_vec2 p0, phf_real theta0, phf_real m0, phf_vec2 p1, phf_real theta1, phf_real m1)
+{
+    phf_real scale;
+    if (!phf_v2_isfinite(p0) || !phf_v2_isfinite(p1) || !phf_isfinite(theta0)
+        || !phf_isfinite(theta1) || !phf_isfinite(m0) || !phf_isfinite(m1))
+        return PHF_E_NONFINITE;
+    if (!(m0 > PHF_R(0.0)) || !(m1 > PHF_R(0.0))) return PHF_E_BAD_ARG;
+    /* Without a square root where the chord is clearly long enough: |dp| >=
+     * its largest component, and max(1, |p0|, |p1|) <= 1 + |p0|_1 + |p1|_1
+     * (the factor 2 covers the rounding of both tests). */
+    if (phf_max(phf_fabs(p1.x - p0.x), phf_fabs(p1.y - p0.y))
+        > PHF_R(2e-12) * (PHF_R(1.0) + phf_fabs(p0.x) + phf_fabs(p0.y) + phf_fabs(p1.x) + phf_fabs(p1.y)))
+        return PHF_OK;
+    scale = phf_max(PHF_R(1.0), phf_max(phf_v2_norm(p0), phf_v2_norm(p1)));
+    if (!(phf_v2_norm(phf_v2_sub(p1, p0)) > PHF_R(1e-12) * scale)) return PHF_E_DEGENERATE;
+    return PHF_OK;
+}
+
 /* What the four candidates have in common; root[i] is the square root of
  * the discriminant for w2 = +-sqrt(d1) (i = 0, 1), shared by roots + and -
  * (hermite_pick takes it only for a pair it examines). */
