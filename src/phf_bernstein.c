@@ -3,6 +3,28 @@
 #include "phf/phf_bernstein.h"
 #include "phf_internal_bernstein.h"
 
+/* ---- De Casteljau on curves (phf_internal_bernstein.h) --------------------- */
+
+phf_vec2 phf_bezier_eval(const phf_vec2 *p, int n, phf_real t, phf_vec2 *deriv)
+{
+    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
+    memcpy(w, p, (size_t)n * sizeof *w);
+    return phf_bezier_casteljau(w, n, t, NULL, deriv);
+}
+
+void phf_bezier_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf_vec2 *out)
+{
+    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
+    memcpy(out, p, (size_t)n * sizeof *out);
+    if (t1 < PHF_R(1.0)) {            /* out = the part over [0, t1] */
+        memcpy(w, p, (size_t)n * sizeof *w);
+        (void)phf_bezier_casteljau(w, n, t1, out, NULL);
+    }
+    (void)phf_bezier_casteljau(out, n, t0 / t1, NULL, NULL);   /* its part over [t0 / t1, 1] */
+}
+
+/* ---- Polynomials ------------------------------------------------------------ */
+
 /* Depth at which an interval is no longer split (width 2^-40). */
 #define MAX_DEPTH 40
 

@@ -28,7 +28,7 @@ static phf_status check_rect(const phf_rect *r)
     return PHF_OK;
 }
 
-static phf_status check_radar(const phf_radar *r)
+phf_status phf_geom_check_radar(const phf_radar *r)
 {
     if (!r) return PHF_E_NULL;
     if (!phf_v2_isfinite(r->center) || !phf_isfinite(r->radius)) return PHF_E_NONFINITE;
@@ -49,11 +49,11 @@ phf_status phf_threat_map_validate(const phf_threat_map *map)
     for (i = 0; i < map->n_rects; ++i)
         if ((st = check_rect(&map->rect[i])) != PHF_OK) return st;
     for (i = 0; i < map->n_radars; ++i)
-        if ((st = check_radar(&map->radar[i])) != PHF_OK) return st;
+        if ((st = phf_geom_check_radar(&map->radar[i])) != PHF_OK) return st;
     return PHF_OK;
 }
 
-static phf_status check_points(const phf_vec2 *p, int n, int n_min, int n_max)
+phf_status phf_geom_check_points(const phf_vec2 *p, int n, int n_min, int n_max)
 {
     int i;
     if (!p) return PHF_E_NULL;
@@ -63,17 +63,12 @@ static phf_status check_points(const phf_vec2 *p, int n, int n_min, int n_max)
     return PHF_OK;
 }
 
-static phf_status check_ctrl(const phf_vec2 *ctrl, int n_ctrl)
+phf_status phf_geom_check_ctrl(const phf_vec2 *ctrl, int n_ctrl)
 {
-    return check_points(ctrl, n_ctrl, 2, PHF_GEOM_MAX_BEZIER_POINTS);
+    return phf_geom_check_points(ctrl, n_ctrl, 2, PHF_GEOM_MAX_BEZIER_POINTS);
 }
 
 /* ---- Exact point and segment distances ------------------------------------ */
-static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
-{
-    return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
-}
-
 static phf_real point_rect_dist(phf_vec2 p, const phf_rect *r)
 {
     phf_real dx = phf_outside_gap(p.x, r->xmin, r->xmax), dy = phf_outside_gap(p.y, r->ymin, r->ymax);
@@ -253,34 +248,7 @@ phf_status phf_segment_in_area(const phf_threat_map *map, phf_vec2 a, phf_vec2 b
 }
 
 /* ---- Bezier curves --------------------------------------------------------- */
-/* Point and derivative at t by de Casteljau (n points, degree n - 1 >= 1). */
-static phf_vec2 bez_eval_d(const phf_vec2 *p, int n, phf_real t, phf_vec2 *deriv)
-{
-    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
-    phf_real s = PHF_R(1.0) - t;
-    int i, k;
-    for (i = 0; i < n; ++i) w[i] = p[i];
-    for (k = n - 1; k > 1; --k)
-        for (i = 0; i < k; ++i)
-            w[i] = phf_v2(s * w[i].x + t * w[i + 1].x, s * w[i].y + t * w[i + 1].y);
-    if (deriv) *deriv = phf_v2_scale(phf_v2_sub(w[1], w[0]), (phf_real)(n - 1));
-    return phf_v2(s * w[0].x + t * w[1].x, s * w[0].y + t * w[1].y);
-}
-
-/* The control points of the piece of the curve over [t0, t1], 0 <= t0 < t1 <= 1:
- * split at t1, then split the left part at t0 / t1. */
-static void bez_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf_vec2 *out)
-{
-    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
-    memcpy(out, p, (size_t)n * sizeof *out);
-    if (t1 < PHF_R(1.0)) {            /* out = the part over [0, t1] */
-        memcpy(w, p, (size_t)n * sizeof *w);
-        (void)phf_bezier_casteljau(w, n, t1, out, NULL);
-    }
-    (void)phf_bezier_casteljau(out, n, t0 / t1, NULL, NULL);   /* its part over [t0 / t1, 1] */
-}
-
-static phf_box points_box(const phf_vec2 *p, int n)
+phf_box phf_geom_points_box(const phf_vec2 *p, int n)
 {
     phf_box b;
     int i;
@@ -326,7 +294,7 @@ static phf_real allowance(const phf_vec2 *p, int n, const phf_real *extra, int n
     return ALLOWANCE_REL * m;
 }
 
-/* check_ctrl, points_box and the magnitude allowance() takes of the
+/* phf_geom_check_ctrl, phf_geom_points_box and the magnitude allowance() takes of the
  * points, in the one pass the screen makes per curve: the largest
  * |coordinate| is that of a side of the box, exactly. */
 static phf_status ctrl_box(const phf_vec2 *p, int n, phf_box *b, phf_real *mag)
@@ -374,7 +342,7 @@ static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
  * separation is at most its distance len (its mean over the control
  * points is u.(c - q) = len), so when len < `useless` it is not computed
  * either: a caller whose decisions ignore any bound below `useless` passes
- * it (others pass -PHF_GEOM_FAR).  known, if not NULL, is points_box(p, n)
+ * it (others pass -PHF_GEOM_FAR).  known, if not NULL, is phf_geom_points_box(p, n)
  * (the caller has it).  Rounding (a few ulps of the largest
  * coordinate, |u| = 1 to an ulp) is far inside the callers' allowance. */
 static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
@@ -388,7 +356,7 @@ static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect
         for (i = 1; i < n; ++i) lb = phf_min(lb, measure_point(kind, p[i], box));
         return lb;
     }
-    b = known ? *known : points_box(p, n);
+    b = known ? *known : phf_geom_points_box(p, n);
     lb = box_rect_sdist_lower(&b, box);
     if (lb >= enough) return lb;
     vx = p[0].y - p[n - 1].y;
@@ -449,7 +417,7 @@ static void bez_halve(phf_vec2 *p, int n, phf_vec2 *right)
  * keep_depth levels keep their control points in a small array, one slot
  * per depth (BB_KEEP_POINTS points in all: 6 levels of a quintic, the
  * planner's screening depth); deeper ones are recomputed from the curve's
- * control points when their turn comes (bez_restrict), which keeps the
+ * control points when their turn comes (phf_bezier_restrict), which keeps the
  * stack at ~30 bytes a piece beyond the kept levels. */
 #define BB_KEEP_POINTS 36
 typedef struct bb_piece { phf_real t0, t1; int depth; } bb_piece;
@@ -459,7 +427,7 @@ static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const 
 {
     if (pc->depth == 0) memcpy(p, ctrl, (size_t)n * sizeof *p);
     else if (pc->depth <= keep_depth) memcpy(p, kept + (pc->depth - 1) * n, (size_t)n * sizeof *p);
-    else bez_restrict(ctrl, n, pc->t0, pc->t1, p);
+    else phf_bezier_restrict(ctrl, n, pc->t0, pc->t1, p);
 }
 
 /* One branch and bound of a measure over a curve against one box.
@@ -483,7 +451,7 @@ static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const 
  * half's end and the right half's start), and skips the separation bound
  * where it cannot reach the threshold (see measure_lower: a bound below r
  * - 3 slack neither settles a piece nor makes it stuck).  ctrl_box, if not
- * NULL, is points_box(ctrl, n).  The full search returns 1.  Inlined
+ * NULL, is phf_geom_points_box(ctrl, n).  The full search returns 1.  Inlined
  * into each of its two callers, where verdict_only is a constant: the
  * screen's search stays as lean as a search written for it alone. */
 #if defined(__GNUC__) || defined(__clang__)
@@ -580,7 +548,7 @@ static phf_status check_curve_args(const phf_threat_map *map, const phf_vec2 *ct
     phf_status st;
     if (!out) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if ((st = phf_geom_check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (!phf_isfinite(x)) return PHF_E_NONFINITE;
     if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH) return PHF_E_BAD_ARG;
     return PHF_OK;
@@ -630,7 +598,7 @@ static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int 
     /* open[]: one bit per rectangle the box does not dismiss (witnesses = 0). */
     unsigned open[(PHF_MAX_OBSTACLES + 31) / 32];
     phf_real slack = allowance(ctrl, n, NULL, 0), clear_at = decide ? r : PHF_GEOM_FAR, s, d;
-    phf_box b = points_box(ctrl, n);
+    phf_box b = phf_geom_points_box(ctrl, n);
     int i, n_open = 0;
     check_init(out, PHF_GEOM_FAR);
     /* The curve's end points first: a witness (upper bound) for every
@@ -729,7 +697,7 @@ int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int
                             phf_real margin, int max_depth)
 {
     phf_curve_check cc;
-    if (!map || check_ctrl(ctrl, n_ctrl) != PHF_OK || !phf_isfinite(r) || !phf_isfinite(margin) ||
+    if (!map || phf_geom_check_ctrl(ctrl, n_ctrl) != PHF_OK || !phf_isfinite(r) || !phf_isfinite(margin) ||
         r < PHF_R(0.0) || max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH)
         return 0;
     curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
@@ -804,8 +772,8 @@ phf_status phf_polyline_violation_trusted(const phf_threat_map *map, const phf_v
     phf_status st;
     if (!out) return PHF_E_NULL;
     if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
-    box = points_box(pts, n_pts);
+    if ((st = phf_geom_check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
+    box = phf_geom_points_box(pts, n_pts);
     viol_begin(map, &box, r, &acc);
     viol_vertex(map, pts[0], margin, &acc);
     if (n_pts == 1) viol_edge(map, pts[0], pts[0], r, &acc);
@@ -1002,9 +970,9 @@ phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec
     phf_status st;
     if (!out) return PHF_E_NULL;
     if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if ((st = phf_geom_check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
-    box = points_box(ctrl, n_ctrl);
+    box = phf_geom_points_box(ctrl, n_ctrl);
     /* viol_begin's candidates */
     memset(cand, 0, sizeof cand);
     for (i = 0; i < map->n_rects; ++i)
@@ -1112,9 +1080,6 @@ phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_ve
     return PHF_OK;
 }
 
-/* (The radar code below keeps its name for the box until it moves.) */
-typedef phf_box aabb;
-
 /* ---- Radar cost: straight segments in closed form ------------------------------
  * With h the distance of the line to the centre and u the coordinate along
  * it (0 at the foot of the perpendicular), the integrand is 1/(h^2+u^2)^2.
@@ -1187,7 +1152,7 @@ static phf_status check_radar_args(const phf_radar *radar, phf_real d_min, const
 {
     phf_status st;
     if (!cost) return PHF_E_NULL;
-    if ((st = check_radar(radar)) != PHF_OK) return st;
+    if ((st = phf_geom_check_radar(radar)) != PHF_OK) return st;
     if (!phf_isfinite(d_min)) return PHF_E_NONFINITE;
     if (!(d_min >= PHF_RADAR_MIN_D_MIN)) return PHF_E_BAD_ARG;   /* d_min^4 stays a normal double */
     return PHF_OK;
@@ -1262,12 +1227,12 @@ typedef struct radar_curve {
 /* d(t). */
 static phf_real rc_dist(const radar_curve *rc, phf_real t)
 {
-    return phf_v2_norm(bez_eval_d(rc->deriv[0], rc->n, t, NULL));
+    return phf_v2_norm(phf_bezier_eval(rc->deriv[0], rc->n, t, NULL));
 }
 
 static phf_real rc_integrand(const radar_curve *rc, phf_real t)
 {
-    phf_vec2 dp, p = bez_eval_d(rc->deriv[0], rc->n, t, &dp);
+    phf_vec2 dp, p = phf_bezier_eval(rc->deriv[0], rc->n, t, &dp);
     phf_real d2 = phf_max(p.x * p.x + p.y * p.y, rc->dmin2);
     return phf_v2_norm(dp) / (d2 * d2);
 }
@@ -1336,7 +1301,7 @@ static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
         int depth = depths[top - 1], i, j, in_a, in_b;
         --top;
         ++pieces;
-        bez_restrict(rc->deriv[0], n, a, b, P);
+        phf_bezier_restrict(rc->deriv[0], n, a, b, P);
         if (hull_lower(P, n) > rho || max_norm(P, n) < rho) {        /* wholly outside or inside */
             a = b;
             continue;
@@ -1376,7 +1341,7 @@ static int rc_restrict(const radar_curve *rc, int k, phf_real a, phf_real b, phf
     int m = rc->n - k;
     if (m <= 0) return 0;
     if (m == 1) out[0] = rc->deriv[k][0];
-    else bez_restrict(rc->deriv[k], m, a, b, out);
+    else phf_bezier_restrict(rc->deriv[k], m, a, b, out);
     return m;
 }
 
@@ -1459,9 +1424,8 @@ static phf_real radar_bezier(const phf_radar *rad, const phf_vec2 *ctrl, int n, 
     radar_curve rc;
     phf_real sum = PHF_R(0.0), inside_len = PHF_R(0.0), R = rad->radius, rho_in = phf_min(d_min, rad->radius);
     int nr, nd, i = 0, j = 0, nb = 0, k, budget = RADAR_PANEL_BUDGET;
-    aabb box = points_box(ctrl, n);
-    phf_real gx = outside_gap(rad->center.x, box.x0, box.x1), gy = outside_gap(rad->center.y, box.y0, box.y1);
-    if (gx * gx + gy * gy > R * R) return PHF_R(0.0);     /* the hull misses the disc */
+    phf_box box = phf_geom_points_box(ctrl, n);
+    if (!phf_disc_meets_box(rad->center, R, &box)) return PHF_R(0.0);     /* the hull misses the disc */
     rc_init(&rc, rad, ctrl, n, d_min, n_panels);
     if (!(max_norm(rc.deriv[1], n - 1) > PHF_R(0.0))) return PHF_R(0.0);   /* a point: no length */
     nr = rc_crossings(&rc, R, tr);
@@ -1492,7 +1456,7 @@ static phf_real radar_bezier_sampled(const phf_radar *rad, const phf_vec2 *ctrl,
     phf_real sum = PHF_R(0.0), R2 = rad->radius * rad->radius, dmin2 = d_min * d_min;
     int i;
     for (i = 0; i < n_p; ++i) {
-        phf_vec2 dp, p = bez_eval_d(ctrl, n, ((phf_real)i + PHF_R(0.5)) / (phf_real)n_p, &dp);
+        phf_vec2 dp, p = phf_bezier_eval(ctrl, n, ((phf_real)i + PHF_R(0.5)) / (phf_real)n_p, &dp);
         phf_real dx = p.x - rad->center.x, dy = p.y - rad->center.y, d2 = dx * dx + dy * dy;
         if (d2 <= R2) {
             d2 = phf_max(d2, dmin2);
@@ -1507,7 +1471,7 @@ phf_status phf_radar_cost_bezier(const phf_radar *radar, const phf_vec2 *ctrl, i
 {
     phf_status st = check_radar_args(radar, d_min, cost);
     if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if ((st = phf_geom_check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (n_panels < 1 || n_panels > PHF_RADAR_MAX_PANELS) return PHF_E_BAD_ARG;
     *cost = radar_bezier(radar, ctrl, n_ctrl, d_min, n_panels);
     return PHF_OK;
@@ -1518,20 +1482,13 @@ phf_status phf_radar_cost_bezier_sampled(const phf_radar *radar, const phf_vec2 
 {
     phf_status st = check_radar_args(radar, d_min, cost);
     if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    if ((st = phf_geom_check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
     if (n_p < 1 || n_p > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
     *cost = radar_bezier_sampled(radar, ctrl, n_ctrl, d_min, n_p);
     return PHF_OK;
 }
 
 /* ---- Radar cost over a map ------------------------------------------------------------ */
-static int disc_meets_box(const phf_radar *rad, const aabb *box)
-{
-    phf_real gx = outside_gap(rad->center.x, box->x0, box->x1);
-    phf_real gy = outside_gap(rad->center.y, box->y0, box->y1);
-    return gx * gx + gy * gy <= rad->radius * rad->radius;
-}
-
 /* The paper's rule on a polyline: n_p points at (i + 1/2) L / n_p of arc length. */
 static phf_real radar_polyline_sampled(const phf_radar *rad, const phf_vec2 *pts, int n_pts, phf_real total,
                                        phf_real d_min, int n_p)
@@ -1572,19 +1529,19 @@ static phf_status check_map_radar_args(const phf_threat_map *map, phf_real d_min
 phf_status phf_map_radar_cost_polyline(const phf_threat_map *map, const phf_vec2 *pts, int n_pts,
                                        phf_real d_min, int n_p, phf_real *cost)
 {
-    aabb box;
+    phf_box box;
     phf_real total = PHF_R(0.0), sum = PHF_R(0.0);
     int i, j;
     phf_status st = check_map_radar_args(map, d_min, n_p, cost);
     if (st != PHF_OK) return st;
-    if ((st = check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
+    if ((st = phf_geom_check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
     *cost = PHF_R(0.0);
     if (n_pts < 2) return PHF_OK;
-    box = points_box(pts, n_pts);
+    box = phf_geom_points_box(pts, n_pts);
     for (i = 1; i < n_pts; ++i) total += phf_v2_norm(phf_v2_sub(pts[i], pts[i - 1]));
     for (j = 0; j < map->n_radars; ++j) {
         const phf_radar *rad = &map->radar[j];
-        if (!disc_meets_box(rad, &box)) continue;
+        if (!phf_disc_meets_box(rad->center, rad->radius, &box)) continue;
         if (n_p > 0) {
             if (total > PHF_R(0.0)) sum += radar_polyline_sampled(rad, pts, n_pts, total, d_min, n_p);
         } else {
@@ -1598,16 +1555,16 @@ phf_status phf_map_radar_cost_polyline(const phf_threat_map *map, const phf_vec2
 phf_status phf_map_radar_cost_bezier(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl,
                                      phf_real d_min, int n_p, phf_real *cost)
 {
-    aabb box;
+    phf_box box;
     phf_real sum = PHF_R(0.0);
     int j;
     phf_status st = check_map_radar_args(map, d_min, n_p, cost);
     if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    box = points_box(ctrl, n_ctrl);
+    if ((st = phf_geom_check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
+    box = phf_geom_points_box(ctrl, n_ctrl);
     for (j = 0; j < map->n_radars; ++j) {
         const phf_radar *rad = &map->radar[j];
-        if (!disc_meets_box(rad, &box)) continue;
+        if (!phf_disc_meets_box(rad->center, rad->radius, &box)) continue;
         sum += n_p > 0 ? radar_bezier_sampled(rad, ctrl, n_ctrl, d_min, n_p)
                        : radar_bezier(rad, ctrl, n_ctrl, d_min, PHF_RADAR_DEFAULT_PANELS);
     }

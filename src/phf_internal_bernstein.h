@@ -14,6 +14,7 @@
 #define PHF_INTERNAL_BERNSTEIN_H
 
 #include "phf/phf_math.h"
+#include "phf/phf_geom.h"
 
 /* The degree-n polynomial b[0..n] (n >= 0) at t, in place: b becomes its
  * coefficients over [t, 1], or with keep_left those over [0, t]; other,
@@ -59,5 +60,15 @@ static inline phf_vec2 phf_bezier_casteljau(phf_vec2 *w, int n, phf_real t, phf_
     }
     return w[0];
 }
+
+/* The point at t of the curve of the n control points p[0..n-1] (1 <= n
+ * <= PHF_GEOM_MAX_BEZIER_POINTS; p is left alone) and, when deriv is not
+ * NULL and n >= 2, its derivative there (phf_bernstein.c). */
+phf_vec2 phf_bezier_eval(const phf_vec2 *p, int n, phf_real t, phf_vec2 *deriv);
+
+/* The control points out[0..n-1] of the piece of that curve over [t0, t1],
+ * 0 <= t0 < t1 <= 1: split at t1, then the left part at t0 / t1
+ * (phf_bernstein.c). */
+void phf_bezier_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf_vec2 *out);
 
 #endif /* PHF_INTERNAL_BERNSTEIN_H */

@@ -92,6 +92,22 @@ static inline int phf_segment_meets_box(phf_vec2 a, phf_vec2 b, phf_real x0, phf
     return 1;
 }
 
+/* ---- phf_geom.c's checks and boxes, shared with phf_geom_radar.c -------- */
+
+/* One radar: PHF_E_NULL, PHF_E_NONFINITE, PHF_E_BAD_ARG (radius <= 0). */
+phf_status phf_geom_check_radar(const phf_radar *r);
+
+/* n points (n_min <= n <= n_max), all finite. */
+phf_status phf_geom_check_points(const phf_vec2 *p, int n, int n_min, int n_max);
+
+/* A curve's control points: 2 .. PHF_GEOM_MAX_BEZIER_POINTS of them, finite. */
+phf_status phf_geom_check_ctrl(const phf_vec2 *ctrl, int n_ctrl);
+
+/* The bounding box of p[0..n-1], n >= 1. */
+phf_box phf_geom_points_box(const phf_vec2 *p, int n);
+
+/* ---- The planner's screens ------------------------------------------------ */
+
 /* 1 when phf_bezier_clearance(map, ctrl, n_ctrl, r, max_depth) and
  * phf_bezier_in_area(map, ctrl, n_ctrl, margin, max_depth) would both say
  * CLEAR (the same verdicts: a certified screen), 0 otherwise, also for bad
