@@ -92,9 +92,10 @@ static inline int phf_segment_meets_box(phf_vec2 a, phf_vec2 b, phf_real x0, phf
     return 1;
 }
 
-/* ---- phf_geom.c's checks and boxes, shared with phf_geom_radar.c -------- */
+/* ---- Checks and boxes shared by phf_geom.c and phf_geom_radar.c --------- */
 
-/* One radar: PHF_E_NULL, PHF_E_NONFINITE, PHF_E_BAD_ARG (radius <= 0). */
+/* One radar: PHF_E_NULL, PHF_E_NONFINITE, PHF_E_BAD_ARG (radius <= 0)
+ * (phf_geom_radar.c, beside its busiest caller). */
 phf_status phf_geom_check_radar(const phf_radar *r);
 
 /* n points (n_min <= n <= n_max), all finite. */
