@@ -92,7 +92,42 @@ static inline int phf_segment_meets_box(phf_vec2 a, phf_vec2 b, phf_real x0, phf
     return 1;
 }
 
-/* ---- Checks and boxes shared by phf_geom.c and phf_geom_radar.c --------- */
+/* Distance from the box to the rectangle. */
+static inline phf_real phf_box_rect_dist(const phf_box *b, const phf_rect *r)
+{
+    phf_vec2 g = phf_box_rect_gaps(b, r);
+    return phf_sqrt(g.x * g.x + g.y * g.y);
+}
+
+/* ---- Shared by the module's files: phf_geom.c, phf_geom_curve.c,
+ * phf_geom_radar.c ---------------------------------------------------------- */
+
+/* A check's record before any measure: CLEAR, lower = upper = value. */
+static inline void phf_curve_check_init(phf_curve_check *out, phf_real value)
+{
+    out->verdict = PHF_VERDICT_CLEAR;
+    out->lower = value;
+    out->upper = value;
+    out->rect = -1;
+    out->t = PHF_R(0.0);
+    out->pieces = 0;
+}
+
+/* The numbers of a violation: finite, r >= 0. */
+static inline phf_status phf_geom_check_viol_nums(phf_real r, phf_real margin)
+{
+    if (!phf_isfinite(r) || !phf_isfinite(margin)) return PHF_E_NONFINITE;
+    if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
+    return PHF_OK;
+}
+
+/* Signed distance from p to the rectangle: the depth inside is negative
+ * (phf_geom.c). */
+phf_real phf_point_rect_sdist(phf_vec2 p, const phf_rect *r);
+
+/* The least signed distance of the segment a-b to the rectangle (the
+ * segment's exact measure); *t_out its parameter (phf_geom.c). */
+phf_real phf_geom_segment_rect_sdist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real *t_out);
 
 /* One radar: PHF_E_NULL, PHF_E_NONFINITE, PHF_E_BAD_ARG (radius <= 0)
  * (phf_geom_radar.c, beside its busiest caller). */
