@@ -164,8 +164,9 @@ test-install: lib
 # capacities.
 test-options:
 	@$(MAKE) -s BUILD=$(BUILD)/opt-nog2 CPPFLAGS="$(CPPFLAGS) -DPHF_WITH_G2=0" \
-	  $(BUILD)/opt-nog2/tests/test_g2 $(BUILD)/opt-nog2/tests/test_plan >/dev/null
-	@echo "== PHF_WITH_G2=0"; $(BUILD)/opt-nog2/tests/test_g2 && $(BUILD)/opt-nog2/tests/test_plan
+	  $(BUILD)/opt-nog2/tests/test_g2 $(BUILD)/opt-nog2/tests/test_plan $(BUILD)/opt-nog2/tests/test_plan_errors >/dev/null
+	@echo "== PHF_WITH_G2=0"; $(BUILD)/opt-nog2/tests/test_g2 && $(BUILD)/opt-nog2/tests/test_plan && \
+	  $(BUILD)/opt-nog2/tests/test_plan_errors
 	@$(MAKE) -s BUILD=$(BUILD)/opt-caps CPPFLAGS="$(CPPFLAGS) -DPHF_MAX_GRAPH_VERTICES=256 -DPHF_MAX_WAYPOINTS=24 -DPHF_MAX_SLOTS=12" \
 	  $(BUILD)/opt-caps/tests/test_graph $(BUILD)/opt-caps/tests/test_plan $(BUILD)/opt-caps/tests/test_core >/dev/null
 	@echo "== PHF_MAX_GRAPH_VERTICES=256 PHF_MAX_WAYPOINTS=24 PHF_MAX_SLOTS=12"; \
@@ -202,7 +203,7 @@ $(BUILD)/tests/tools/%: tests/tools/%.c $(STATIC) $(BUILD)/gen/paper_scenarios.h
 
 test-python: lib $(TOOL_BINS)
 	@if [ -d tests/python ] && ls tests/python/test_*.py >/dev/null 2>&1; then \
-	  PHF_LIBRARY=$(abspath $(BUILD))/lib/libphf.so PHF_TEST_TOOLS=$(abspath $(BUILD))/tests/tools \
+	  PHF_LIBRARY=$(abspath $(BUILD))/lib/libphf.so PHF_TEST_TOOLS=$(abspath $(BUILD))/tests/tools PHF_BIN_DIR=$(abspath $(BUILD))/bin \
 	  PYTHONPATH=$(CURDIR)/bindings/python \
 	  $(PYTHON) -m pytest -q tests/python; \
 	else echo "no Python tests yet"; fi

@@ -95,7 +95,7 @@ static phf_real circle_curvature(const phf_plan_scratch *x, int i)
  * so its moduli scale with a third of the chord; its waypoint curvatures
  * range over the tightened limit, guessed from the circle through the
  * neighbours. */
-static void stage2_box(const phf_plan_scratch *x, phf_real *lo, phf_real *hi, phf_real *guess)
+static PLAN_NOINLINE void stage2_box(const phf_plan_scratch *x, phf_real *lo, phf_real *hi, phf_real *guess)
 {
     int i, n = x->n;
     phf_real klim = x->kappa_max * (PHF_R(1.0) - MARGIN);
