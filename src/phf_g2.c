@@ -3,16 +3,13 @@
 #include "phf/phf_g2.h"
 #include "phf_internal_complex.h"
 #include "phf_internal_ph.h"
+#include "phf_internal_attr.h"
 
 #if PHF_WITH_G2
 
 /* Keeps the Gauss-Newton arrays out of the caller's frame, so that they and
  * phf_g2_triarc's never add up on the stack. */
-#if defined(__GNUC__) || defined(__clang__)
-#define G2_NOINLINE __attribute__((noinline))
-#else
-#define G2_NOINLINE
-#endif
+#define G2_NOINLINE PHF_NOINLINE
 
 /* z (1 + i s): z turned and stretched by the real s. */
 static phf_vec2 cx_one_plus_i(phf_vec2 z, phf_real s)

@@ -9,6 +9,7 @@
 #include "phf/phf_geom.h"
 #include "phf_internal_geom.h"
 #include "phf_internal_bernstein.h"
+#include "phf_internal_attr.h"
 
 /* ---- Bezier curves --------------------------------------------------------- */
 /* A lower bound of the signed distance to r over the box: the distance
@@ -198,12 +199,7 @@ static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const 
  * NULL, is phf_geom_points_box(ctrl, n).  The full search returns 1.  Inlined
  * into each of its two callers, where verdict_only is a constant: the
  * screen's search stays as lean as a search written for it alone. */
-#if defined(__GNUC__) || defined(__clang__)
-#define BB_INLINE __attribute__((always_inline)) inline
-#else
-#define BB_INLINE inline
-#endif
-static BB_INLINE int bb_search(int kind, const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *box,
+static PHF_ALWAYS_INLINE int bb_search(int kind, const phf_vec2 *ctrl, int n, const phf_box *ctrl_box, const phf_rect *box,
                             int box_index, int decide, phf_real r, phf_real tol, int max_depth, phf_real slack,
                             int verdict_only, int *pieces, phf_curve_check *out)
 {
@@ -666,12 +662,7 @@ phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl,
  * monotone, its allowance the points' magnitude mag and the area's).  Not
  * inlined: its curve check record would sit in the caller's frame, on the
  * deepest stack chain (phf_bezier_screened_violation, viol_curve, ...). */
-#if defined(__GNUC__) || defined(__clang__)
-#define GEOM_NOINLINE __attribute__((noinline))
-#else
-#define GEOM_NOINLINE
-#endif
-static GEOM_NOINLINE int area_unproven(const phf_threat_map *map, const phf_vec2 *ctrl, int n, const phf_box *b,
+static PHF_NOINLINE int area_unproven(const phf_threat_map *map, const phf_vec2 *ctrl, int n, const phf_box *b,
                                        phf_real mag, phf_real margin, int max_depth)
 {
     phf_curve_check cc;

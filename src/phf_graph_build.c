@@ -3,6 +3,7 @@
  * Part 3). */
 #include "phf/phf_graph.h"
 #include "phf_internal_screen.h"
+#include "phf_internal_attr.h"
 
 enum { V_START = 0, V_GOAL = 1, V_LEAD_OUT = 2, V_LEAD_IN = 3, V_FIRST_CANDIDATE = 4 };
 
@@ -83,18 +84,12 @@ static phf_real edge_cost(const phf_threat_map *map, const phf_graph *g, phf_rea
     return c;
 }
 
-#if defined(__GNUC__) || defined(__clang__)
-#define GRAPH_NOINLINE __attribute__((noinline))
-#else
-#define GRAPH_NOINLINE
-#endif
-
 /* The symmetric cost matrix of the n vertices: 0 on the diagonal, the
  * start and goal joined to their lead points only, every other pair by a
  * free straight edge or none (PHF_GRAPH_NO_EDGE).  Not inlined: its frame
  * then stays off phf_graph_build's, which lies under the deep chain of
  * phf_candidates_build (the graph stage's stack, FOOTPRINT.md). */
-static GRAPH_NOINLINE void graph_costs(const phf_threat_map *map, phf_graph *g, int n, phf_real rho)
+static PHF_NOINLINE void graph_costs(const phf_threat_map *map, phf_graph *g, int n, phf_real rho)
 {
     phf_real rs = g->params.safety_radius;
     int i, j;

@@ -7,15 +7,12 @@
 #define PHF_INTERNAL_PLAN_H
 
 #include "phf/phf_plan.h"
+#include "phf_internal_attr.h"
 
 /* Keeps the frames of the failure diagnoses and the warm-start fit out of
  * phf_plan's own, which is on the deepest call path (the stack budget);
  * stage 2's box likewise out of phf_plan_stage2's. */
-#if defined(__GNUC__) || defined(__clang__)
-#define PLAN_NOINLINE __attribute__((noinline))
-#else
-#define PLAN_NOINLINE
-#endif
+#define PLAN_NOINLINE PHF_NOINLINE
 
 /* Relative tightening of curvature, speed and turn-rate limits inside the
  * optimiser, so that the optimum also passes the exact checks between
