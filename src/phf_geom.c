@@ -1,9 +1,12 @@
 /*
- * phf_geom.c -- threat map geometry: exact rectangle distances, certified
- * Bezier clearance by de Casteljau branch and bound, graded violations and
- * the radar cost (closed form on segments, Gauss-Legendre on curves).
+ * phf_geom.c -- threat map geometry (see phf_geom.h): validation, exact
+ * point and segment distances to rectangles, segment clearance and area
+ * tests, graded violations of polylines.  The module's other files:
+ * phf_geom_curve.c (Bezier curves: certified clearance by de Casteljau
+ * branch and bound, the planner's screen, graded violations) and
+ * phf_geom_radar.c (the radar cost); what they share is in
+ * phf_internal_geom.h.
  */
-#include <string.h>
 #include "phf/phf_geom.h"
 #include "phf_internal_geom.h"
 
@@ -27,14 +30,6 @@ static phf_status check_rect(const phf_rect *r)
     return PHF_OK;
 }
 
-static phf_status check_radar(const phf_radar *r)
-{
-    if (!r) return PHF_E_NULL;
-    if (!phf_v2_isfinite(r->center) || !phf_isfinite(r->radius)) return PHF_E_NONFINITE;
-    if (!(r->radius > PHF_R(0.0))) return PHF_E_BAD_ARG;
-    return PHF_OK;
-}
-
 phf_status phf_threat_map_validate(const phf_threat_map *map)
 {
     int i;
@@ -48,11 +43,11 @@ phf_status phf_threat_map_validate(const phf_threat_map *map)
     for (i = 0; i < map->n_rects; ++i)
         if ((st = check_rect(&map->rect[i])) != PHF_OK) return st;
     for (i = 0; i < map->n_radars; ++i)
-        if ((st = check_radar(&map->radar[i])) != PHF_OK) return st;
+        if ((st = phf_geom_check_radar(&map->radar[i])) != PHF_OK) return st;
     return PHF_OK;
 }
 
-static phf_status check_points(const phf_vec2 *p, int n, int n_min, int n_max)
+phf_status phf_geom_check_points(const phf_vec2 *p, int n, int n_min, int n_max)
 {
     int i;
     if (!p) return PHF_E_NULL;
@@ -62,34 +57,23 @@ static phf_status check_points(const phf_vec2 *p, int n, int n_min, int n_max)
     return PHF_OK;
 }
 
-static phf_status check_ctrl(const phf_vec2 *ctrl, int n_ctrl)
+phf_status phf_geom_check_ctrl(const phf_vec2 *ctrl, int n_ctrl)
 {
-    return check_points(ctrl, n_ctrl, 2, PHF_GEOM_MAX_BEZIER_POINTS);
+    return phf_geom_check_points(ctrl, n_ctrl, 2, PHF_GEOM_MAX_BEZIER_POINTS);
 }
 
 /* ---- Exact point and segment distances ------------------------------------ */
-static phf_real outside_gap(phf_real v, phf_real lo, phf_real hi)
-{
-    return v < lo ? lo - v : (v > hi ? v - hi : PHF_R(0.0));
-}
-
 static phf_real point_rect_dist(phf_vec2 p, const phf_rect *r)
 {
-    phf_real dx = outside_gap(p.x, r->xmin, r->xmax), dy = outside_gap(p.y, r->ymin, r->ymax);
+    phf_real dx = phf_outside_gap(p.x, r->xmin, r->xmax), dy = phf_outside_gap(p.y, r->ymin, r->ymax);
     return phf_sqrt(dx * dx + dy * dy);
 }
 
-/* min(x - x0, x1 - x, y - y0, y1 - y): signed distance to the nearest side line. */
-static phf_real box_slack(phf_vec2 p, phf_real x0, phf_real y0, phf_real x1, phf_real y1)
-{
-    return phf_min(phf_min(p.x - x0, x1 - p.x), phf_min(p.y - y0, y1 - p.y));
-}
-
-static phf_real point_rect_sdist(phf_vec2 p, const phf_rect *r)
+phf_real phf_point_rect_sdist(phf_vec2 p, const phf_rect *r)
 {
     phf_real d = point_rect_dist(p, r);
     if (d > PHF_R(0.0)) return d;
-    return -box_slack(p, r->xmin, r->ymin, r->xmax, r->ymax);
+    return -phf_box_slack(p, r->xmin, r->ymin, r->xmax, r->ymax);
 }
 
 /* Distance from q to the segment a + t (b - a), t in [0, 1]; *t_out the foot. */
@@ -102,29 +86,6 @@ static phf_real point_segment_dist(phf_vec2 q, phf_vec2 a, phf_vec2 b, phf_real 
     return phf_v2_norm(phf_v2_sub(w, phf_v2_scale(d, t)));
 }
 
-/* Liang-Barsky: does the segment meet the closed rectangle?  *t_in: entry. */
-static int segment_meets_rect(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real *t_in)
-{
-    phf_real lo = PHF_R(0.0), hi = PHF_R(1.0);
-    phf_real o[2], d[2], mn[2], mx[2];
-    int k;
-    o[0] = a.x; o[1] = a.y; d[0] = b.x - a.x; d[1] = b.y - a.y;
-    mn[0] = r->xmin; mn[1] = r->ymin; mx[0] = r->xmax; mx[1] = r->ymax;
-    for (k = 0; k < 2; ++k) {
-        if (!(d[k] > PHF_R(0.0)) && !(d[k] < PHF_R(0.0))) {
-            if (o[k] < mn[k] || o[k] > mx[k]) return 0;
-        } else {
-            phf_real t1 = (mn[k] - o[k]) / d[k], t2 = (mx[k] - o[k]) / d[k];
-            if (t1 > t2) { phf_real s = t1; t1 = t2; t2 = s; }
-            lo = phf_max(lo, t1);
-            hi = phf_min(hi, t2);
-            if (lo > hi) return 0;
-        }
-    }
-    *t_in = lo;
-    return 1;
-}
-
 /* Exact segment-rectangle distance: 0 if they meet, else the least of the
  * endpoint-to-rectangle and corner-to-segment distances (two disjoint convex
  * polygons are closest at a vertex of one of them). *t_out: the witness. */
@@ -133,7 +94,7 @@ static phf_real segment_rect_dist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf
     phf_vec2 corner[4];
     phf_real best, d, t;
     int k;
-    if (segment_meets_rect(a, b, r, &t)) { *t_out = t; return PHF_R(0.0); }
+    if (phf_segment_meets_box(a, b, r->xmin, r->ymin, r->xmax, r->ymax, &t)) { *t_out = t; return PHF_R(0.0); }
     best = point_rect_dist(a, r); *t_out = PHF_R(0.0);
     d = point_rect_dist(b, r);
     if (d < best) { best = d; *t_out = PHF_R(1.0); }
@@ -150,7 +111,7 @@ static phf_real segment_rect_dist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf
  * the rectangle the signed distance is g = max(x0 - x, x - x1, y0 - y, y - y1)
  * (and g > 0 outside), a convex piecewise-linear function of t whose minimum
  * is at an endpoint or where two of the four lines cross. */
-static phf_real segment_rect_sdist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real *t_out)
+phf_real phf_geom_segment_rect_sdist(phf_vec2 a, phf_vec2 b, const phf_rect *r, phf_real *t_out)
 {
     phf_real al[4], be[4], cand[8], best = PHF_R(0.0), bt = PHF_R(0.0);
     phf_real d = segment_rect_dist(a, b, r, t_out);
@@ -194,7 +155,7 @@ phf_status phf_point_rect_signed_distance(phf_vec2 p, const phf_rect *rect, phf_
     if (!sdist) return PHF_E_NULL;
     if ((st = check_rect(rect)) != PHF_OK) return st;
     if (!phf_v2_isfinite(p)) return PHF_E_NONFINITE;
-    *sdist = point_rect_sdist(p, rect);
+    *sdist = phf_point_rect_sdist(p, rect);
     return PHF_OK;
 }
 
@@ -221,21 +182,11 @@ phf_status phf_segment_rect_signed_distance(phf_vec2 a, phf_vec2 b, const phf_re
     phf_real t;
     phf_status st = check_segment_rect(a, b, rect, sdist);
     if (st != PHF_OK) return st;
-    *sdist = segment_rect_sdist(a, b, rect, &t);
+    *sdist = phf_geom_segment_rect_sdist(a, b, rect, &t);
     return PHF_OK;
 }
 
 /* ---- Segment clearance and area ------------------------------------------ */
-static void check_init(phf_curve_check *out, phf_real value)
-{
-    out->verdict = PHF_VERDICT_CLEAR;
-    out->lower = value;
-    out->upper = value;
-    out->rect = -1;
-    out->t = PHF_R(0.0);
-    out->pieces = 0;
-}
-
 phf_status phf_segment_clearance(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real r,
                                  phf_curve_check *out)
 {
@@ -245,18 +196,13 @@ phf_status phf_segment_clearance(const phf_threat_map *map, phf_vec2 a, phf_vec2
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_v2_isfinite(a) || !phf_v2_isfinite(b) || !phf_isfinite(r)) return PHF_E_NONFINITE;
     if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    check_init(out, PHF_GEOM_FAR);
+    phf_curve_check_init(out, PHF_GEOM_FAR);
     for (i = 0; i < map->n_rects; ++i) {
-        phf_real t, d = segment_rect_sdist(a, b, &map->rect[i], &t);
+        phf_real t, d = phf_geom_segment_rect_sdist(a, b, &map->rect[i], &t);
         if (d < out->upper) { out->upper = d; out->lower = d; out->rect = i; out->t = t; }
     }
     out->verdict = out->upper < r ? PHF_VERDICT_VIOLATED : PHF_VERDICT_CLEAR;
     return PHF_OK;
-}
-
-static phf_real area_slack(const phf_threat_map *map, phf_vec2 p)
-{
-    return box_slack(p, map->area[0], map->area[1], map->area[2], map->area[3]);
 }
 
 phf_status phf_point_area_slack(const phf_threat_map *map, phf_vec2 p, phf_real *slack)
@@ -265,7 +211,7 @@ phf_status phf_point_area_slack(const phf_threat_map *map, phf_vec2 p, phf_real 
     if (!slack) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_v2_isfinite(p)) return PHF_E_NONFINITE;
-    *slack = area_slack(map, p);
+    *slack = phf_area_slack(map, p);
     return PHF_OK;
 }
 
@@ -277,64 +223,18 @@ phf_status phf_segment_in_area(const phf_threat_map *map, phf_vec2 a, phf_vec2 b
     if (!out) return PHF_E_NULL;
     if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
     if (!phf_v2_isfinite(a) || !phf_v2_isfinite(b) || !phf_isfinite(margin)) return PHF_E_NONFINITE;
-    sa = area_slack(map, a);
-    sb = area_slack(map, b);
-    check_init(out, sa);
+    sa = phf_area_slack(map, a);
+    sb = phf_area_slack(map, b);
+    phf_curve_check_init(out, sa);
     if (sb < sa) { out->lower = sb; out->upper = sb; out->t = PHF_R(1.0); }
     out->verdict = out->upper < margin ? PHF_VERDICT_VIOLATED : PHF_VERDICT_CLEAR;
     return PHF_OK;
 }
 
-/* ---- Bezier curves --------------------------------------------------------- */
-/* Point and derivative at t by de Casteljau (n points, degree n - 1 >= 1). */
-static phf_vec2 bez_eval_d(const phf_vec2 *p, int n, phf_real t, phf_vec2 *deriv)
+/* ---- Boxes (phf_internal_geom.h) ------------------------------------------- */
+phf_box phf_geom_points_box(const phf_vec2 *p, int n)
 {
-    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS];
-    phf_real s = PHF_R(1.0) - t;
-    int i, k;
-    for (i = 0; i < n; ++i) w[i] = p[i];
-    for (k = n - 1; k > 1; --k)
-        for (i = 0; i < k; ++i)
-            w[i] = phf_v2(s * w[i].x + t * w[i + 1].x, s * w[i].y + t * w[i + 1].y);
-    if (deriv) *deriv = phf_v2_scale(phf_v2_sub(w[1], w[0]), (phf_real)(n - 1));
-    return phf_v2(s * w[0].x + t * w[1].x, s * w[0].y + t * w[1].y);
-}
-
-/* The control points of the piece of the curve over [t0, t1], 0 <= t0 < t1 <= 1:
- * split at t1, then split the left part at t0 / t1. */
-static void bez_restrict(const phf_vec2 *p, int n, phf_real t0, phf_real t1, phf_vec2 *out)
-{
-    phf_vec2 w[PHF_GEOM_MAX_BEZIER_POINTS] = { { PHF_R(0.0), PHF_R(0.0) } };
-    phf_real s, u;
-    int i, k;
-    for (i = 0; i < n; ++i) w[i] = p[i];
-    if (t1 < PHF_R(1.0)) {
-        /* out = left part [0, t1] */
-        s = PHF_R(1.0) - t1;
-        out[0] = w[0];
-        for (k = 1; k < n; ++k) {
-            for (i = 0; i < n - k; ++i)
-                w[i] = phf_v2(s * w[i].x + t1 * w[i + 1].x, s * w[i].y + t1 * w[i + 1].y);
-            out[k] = w[0];
-        }
-        for (i = 0; i < n; ++i) w[i] = out[i];
-    }
-    u = t0 / t1;
-    s = PHF_R(1.0) - u;
-    /* out = right part [u, 1] of w */
-    out[n - 1] = w[n - 1];
-    for (k = 1; k < n; ++k) {
-        for (i = 0; i < n - k; ++i)
-            w[i] = phf_v2(s * w[i].x + u * w[i + 1].x, s * w[i].y + u * w[i + 1].y);
-        out[n - 1 - k] = w[n - 1 - k];
-    }
-}
-
-typedef struct aabb { phf_real x0, y0, x1, y1; } aabb;
-
-static aabb points_box(const phf_vec2 *p, int n)
-{
-    aabb b;
+    phf_box b;
     int i;
     b.x0 = b.x1 = p[0].x;
     b.y0 = b.y1 = p[0].y;
@@ -345,458 +245,6 @@ static aabb points_box(const phf_vec2 *p, int n)
     return b;
 }
 
-static phf_real box_rect_dist(const aabb *b, const phf_rect *r)
-{
-    phf_real gx = phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(r->ymin - b->y1, b->y0 - r->ymax), PHF_R(0.0));
-    return phf_sqrt(gx * gx + gy * gy);
-}
-
-/* A lower bound of the signed distance to r over the box: the distance
- * when they are apart, else the largest of the four signed gaps
- * max(r.xmin - b.x1, b.x0 - r.xmax, ...) (<= 0), which bounds
- * g = max(xmin - x, x - xmax, ymin - y, y - ymax) <= signed distance. */
-static phf_real box_rect_sdist_lower(const aabb *b, const phf_rect *r)
-{
-    phf_real d = box_rect_dist(b, r);
-    if (d > PHF_R(0.0)) return d;
-    return phf_max(phf_max(r->xmin - b->x1, b->x0 - r->xmax), phf_max(r->ymin - b->y1, b->y0 - r->ymax));
-}
-
-/* Rounding allowance of the certified bounds, km: some thousand times the
- * rounding of the subdivided control points and of the bounds themselves. */
-#ifdef PHF_USE_FLOAT
-#define ALLOWANCE_REL PHF_R(1e-5)
-#else
-#define ALLOWANCE_REL PHF_R(1e-12)
-#endif
-static phf_real allowance(const phf_vec2 *p, int n, const phf_real *extra, int n_extra)
-{
-    phf_real m = PHF_R(1.0);
-    int i;
-    for (i = 0; i < n; ++i) m = phf_max(m, phf_max(phf_fabs(p[i].x), phf_fabs(p[i].y)));
-    for (i = 0; i < n_extra; ++i) m = phf_max(m, phf_fabs(extra[i]));
-    return ALLOWANCE_REL * m;
-}
-
-/* check_ctrl, points_box and the magnitude allowance() takes of the
- * points, in the one pass the screen makes per curve: the largest
- * |coordinate| is that of a side of the box, exactly. */
-static phf_status ctrl_box(const phf_vec2 *p, int n, aabb *b, phf_real *mag)
-{
-    int i;
-    if (!p) return PHF_E_NULL;
-    if (n < 2 || n > PHF_GEOM_MAX_BEZIER_POINTS) return PHF_E_BAD_ARG;
-    b->x0 = b->x1 = p[0].x;
-    b->y0 = b->y1 = p[0].y;
-    for (i = 0; i < n; ++i) {
-        if (!phf_v2_isfinite(p[i])) return PHF_E_NONFINITE;
-        b->x0 = phf_min(b->x0, p[i].x); b->x1 = phf_max(b->x1, p[i].x);
-        b->y0 = phf_min(b->y0, p[i].y); b->y1 = phf_max(b->y1, p[i].y);
-    }
-    *mag = phf_max(phf_max(PHF_R(1.0), phf_max(-b->x0, b->x1)), phf_max(-b->y0, b->y1));
-    return PHF_OK;
-}
-
-/* What the branch and bound measures over a curve: the signed distance to
- * a rectangle, or the slack inside the area (a box too). */
-enum { MEASURE_RECT = 0, MEASURE_AREA = 1 };
-
-static phf_real measure_point(int kind, phf_vec2 q, const phf_rect *box)
-{
-    if (kind == MEASURE_AREA) return box_slack(q, box->xmin, box->ymin, box->xmax, box->ymax);
-    return point_rect_sdist(q, box);
-}
-
-/* A lower bound of the measure over the convex hull of p[0..n-1].
- * Area: the slack is concave, so its minimum over the hull is at a control
- * point.  Rectangle: for any unit vector u, every point y has signed
- * distance >= u.y - h(u), h(u) = max over the rectangle of u.x (the line
- * u.x = h(u) supports the rectangle: outside, the distance to the
- * rectangle is at least that to the line; inside, the depth is at most
- * that below the line), so min_i u.p_i - h(u) bounds it over the hull.
- * The bound is the largest of: the bounding box's (box_rect_sdist_lower:
- * the axes), the separation along either normal of the chord p_0 p_{n-1}
- * (the fat line: a piece of a gentle curve hugs its chord, and on the
- * planner's pieces that pass a rectangle's side or corner this one settles
- * 2-5 times more of them than the others do), and the separation along
- * u = (c - q)/|c - q|, c the centroid and q its nearest point of the
- * rectangle (then h(u) = u.q; it helps where the rectangle lies beyond an
- * end of the chord).  Each comes only when the previous ones are below
- * `enough` (the caller's threshold: it needs no more).  The centroid's
- * separation is at most its distance len (its mean over the control
- * points is u.(c - q) = len), so when len < `useless` it is not computed
- * either: a caller whose decisions ignore any bound below `useless` passes
- * it (others pass -PHF_GEOM_FAR).  known, if not NULL, is points_box(p, n)
- * (the caller has it).  Rounding (a few ulps of the largest
- * coordinate, |u| = 1 to an ulp) is far inside the callers' allowance. */
-static phf_real measure_lower(int kind, const phf_vec2 *p, int n, const phf_rect *box, phf_real enough,
-                              phf_real useless, const aabb *known)
-{
-    phf_real lb, cx = PHF_R(0.0), cy = PHF_R(0.0), vx, vy, len;
-    aabb b;
-    int i;
-    if (kind == MEASURE_AREA) {
-        lb = measure_point(kind, p[0], box);
-        for (i = 1; i < n; ++i) lb = phf_min(lb, measure_point(kind, p[i], box));
-        return lb;
-    }
-    b = known ? *known : points_box(p, n);
-    lb = box_rect_sdist_lower(&b, box);
-    if (lb >= enough) return lb;
-    vx = p[0].y - p[n - 1].y;
-    vy = p[n - 1].x - p[0].x;
-    len = phf_sqrt(vx * vx + vy * vy);
-    if (len > PHF_R(0.0)) {
-        /* u = +-(vx, vy) / len: the hull's extent along u against the
-         * rectangle's, on both sides */
-        phf_real lo, hi, s;
-        vx /= len; vy /= len;
-        lo = hi = p[0].x * vx + p[0].y * vy;
-        for (i = 1; i < n; ++i) {
-            s = p[i].x * vx + p[i].y * vy;
-            lo = phf_min(lo, s);
-            hi = phf_max(hi, s);
-        }
-        s = lo - (phf_max(vx * box->xmin, vx * box->xmax) + phf_max(vy * box->ymin, vy * box->ymax));
-        lb = phf_max(lb, s);
-        s = (phf_min(vx * box->xmin, vx * box->xmax) + phf_min(vy * box->ymin, vy * box->ymax)) - hi;
-        lb = phf_max(lb, s);
-        if (lb >= enough) return lb;
-    }
-    for (i = 0; i < n; ++i) { cx += p[i].x; cy += p[i].y; }
-    cx /= (phf_real)n; cy /= (phf_real)n;
-    vx = cx - phf_clamp(cx, box->xmin, box->xmax);
-    vy = cy - phf_clamp(cy, box->ymin, box->ymax);
-    len = phf_sqrt(vx * vx + vy * vy);
-    if (len > PHF_R(0.0) && !(len < useless)) {
-        phf_real qx = cx - vx, qy = cy - vy, s;
-        vx /= len; vy /= len;
-        s = (p[0].x - qx) * vx + (p[0].y - qy) * vy;
-        for (i = 1; i < n; ++i) s = phf_min(s, (p[i].x - qx) * vx + (p[i].y - qy) * vy);
-        lb = phf_max(lb, s);
-    }
-    return lb;
-}
-
-/* De Casteljau at t = 1/2, in place: p becomes the left half and, when
- * right is not NULL, right[] the right half (one triangle of midpoints
- * gives both; the halves share the middle point and keep the parent's end
- * points exactly).  p[k] is the first point of level k, so the triangle
- * overwrites p from the back: level k's points are p[k..n-1]. */
-static void bez_halve(phf_vec2 *p, int n, phf_vec2 *right)
-{
-    int i, k;
-    if (right) right[n - 1] = p[n - 1];
-    for (k = 1; k < n; ++k) {
-        for (i = n - 1; i >= k; --i)
-            p[i] = phf_v2(PHF_R(0.5) * (p[i - 1].x + p[i].x), PHF_R(0.5) * (p[i - 1].y + p[i].y));
-        if (right) right[n - 1 - k] = p[n - 1];
-    }
-}
-
-/* A piece of the curve on the stack: its parameter range.  The search is
- * depth-first, left half first, so a split's left half is examined next
- * with the control points the split just made, and the stack holds at most
- * one pending right half per depth.  The right halves of the first
- * keep_depth levels keep their control points in a small array, one slot
- * per depth (BB_KEEP_POINTS points in all: 6 levels of a quintic, the
- * planner's screening depth); deeper ones are recomputed from the curve's
- * control points when their turn comes (bez_restrict), which keeps the
- * stack at ~30 bytes a piece beyond the kept levels. */
-#define BB_KEEP_POINTS 36
-typedef struct bb_piece { phf_real t0, t1; int depth; } bb_piece;
-
-static void piece_points(const phf_vec2 *ctrl, int n, const bb_piece *pc, const phf_vec2 *kept, int keep_depth,
-                         phf_vec2 *p)
-{
-    if (pc->depth == 0) memcpy(p, ctrl, (size_t)n * sizeof *p);
-    else if (pc->depth <= keep_depth) memcpy(p, kept + (pc->depth - 1) * n, (size_t)n * sizeof *p);
-    else bez_restrict(ctrl, n, pc->t0, pc->t1, p);
-}
-
-/* One branch and bound of a measure over a curve against one box.
- * decide = 1 (a yes/no test against the bound r): pieces whose lower bound
- * is >= r are dismissed, a point whose measure is < r ends the search
- * (out->verdict VIOLATED).  decide = 0 (the minimum to within tol): pieces
- * whose lower bound is >= upper - tol are dismissed.  Pieces still open at
- * max_depth mark the result UNDECIDED.  out->lower / upper / rect / t /
- * pieces accumulate over calls.  Depth-first: the stack holds at most
- * max_depth + 1 pieces. */
-static void branch_and_bound(int kind, const phf_vec2 *ctrl, int n, const phf_rect *box, int box_index,
-                             int decide, phf_real r, phf_real tol, int max_depth, phf_real slack,
-                             phf_curve_check *out)
-{
-    bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
-    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
-    phf_real stop_below = decide ? r : -PHF_GEOM_FAR, clear_at = decide ? r : PHF_GEOM_FAR;
-    int top = 1, i, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
-    stack[0].t0 = PHF_R(0.0);
-    stack[0].t1 = PHF_R(1.0);
-    stack[0].depth = 0;
-    while (top > 0) {
-        bb_piece cur = stack[--top];
-        phf_real v0, v1, lb, thresh, mid;
-        int settled, stuck;
-        out->pieces += 1;
-        if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
-        known = 0;
-        /* The end points of a piece lie on the curve (the curve's own ends exactly). */
-        if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
-        if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
-        v0 = measure_point(kind, p[0], box);
-        v1 = measure_point(kind, p[n - 1], box);
-        if (v0 < out->upper) { out->upper = v0; out->t = cur.t0; out->rect = box_index; }
-        if (v1 < out->upper) { out->upper = v1; out->t = cur.t1; out->rect = box_index; }
-        thresh = phf_min(clear_at, out->upper - tol);
-        if (out->upper < stop_below) {
-            /* Violated: the bounds of what is left, then stop. */
-            out->verdict = PHF_VERDICT_VIOLATED;
-            out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
-            for (i = 0; i < top; ++i) {
-                piece_points(ctrl, n, &stack[i], kept, keep_depth, p);
-                out->lower = phf_min(out->lower, measure_lower(kind, p, n, box, PHF_GEOM_FAR, -PHF_GEOM_FAR, NULL) - slack);
-            }
-            return;
-        }
-        /* certified: minus the rounding allowance */
-        lb = measure_lower(kind, p, n, box, thresh + slack, -PHF_GEOM_FAR, NULL) - slack;
-        /* Dismissed when settled; when only the rounding allowance keeps it
-         * open (further bisection cannot help: a graze) it is settled too
-         * in the search for the minimum, undecided in a yes/no test, as it
-         * is at the depth and work limits. */
-        settled = lb >= thresh;
-        stuck = !settled && lb + PHF_R(2.0) * slack >= thresh;
-        if (stuck && !decide) settled = 1;      /* the minimum to within tol + 2 slack */
-        if (settled || stuck || cur.depth >= max_depth || out->pieces >= PHF_GEOM_MAX_PIECES) {
-            if (!settled) out->verdict = PHF_VERDICT_UNDECIDED;
-            out->lower = phf_min(out->lower, lb);
-            continue;
-        }
-        /* Right half below, left half on top: the search runs along t.  The
-         * left half is examined next with the points made here. */
-        mid = PHF_R(0.5) * (cur.t0 + cur.t1);
-        bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
-        known = 1;
-        stack[top].t0 = mid; stack[top].t1 = cur.t1;
-        stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
-        stack[top].depth = stack[top + 1].depth = cur.depth + 1;
-        top += 2;
-    }
-}
-
-/* branch_and_bound(MEASURE_RECT, ..., decide = 1, r, tol = 0, ...) against
- * one rectangle whose curve end points are known to be >= r from it, and
- * whose other searches left out->upper >= r, reduced to its verdict: 1
- * exactly when that search would say CLEAR.  It examines the same pieces
- * in the same order and takes the same decisions on them (threshold r, the
- * same bound with the same `enough`, the same depth and work limits on
- * *pieces), but stops at the first piece that cannot be settled or point
- * closer than r (the verdict can then no longer be CLEAR), measures each
- * subdivision point once (the two halves share it: the full search
- * measures it as the left half's end and the right half's start), and
- * skips the separation bound where it cannot reach the thresholds (see
- * measure_lower: a bound below r - 3 slack neither settles a piece nor
- * makes it stuck).  ctrl_box is points_box(ctrl, n). */
-static int rect_search_clear(const phf_vec2 *ctrl, int n, const aabb *ctrl_box, const phf_rect *rc, phf_real r,
-                             int max_depth, phf_real slack, int *pieces)
-{
-    bb_piece stack[PHF_GEOM_MAX_DEPTH + 2];
-    phf_vec2 p[PHF_GEOM_MAX_BEZIER_POINTS], kept[BB_KEEP_POINTS];
-    phf_real enough = r + slack, useless = r - PHF_R(3.0) * slack;
-    int top = 1, known = 0, keep_depth = BB_KEEP_POINTS / n < max_depth ? BB_KEEP_POINTS / n : max_depth;
-    stack[0].t0 = PHF_R(0.0);
-    stack[0].t1 = PHF_R(1.0);
-    stack[0].depth = 0;
-    while (top > 0) {
-        bb_piece cur = stack[--top];
-        phf_real lb, mid;
-        *pieces += 1;
-        if (!known) piece_points(ctrl, n, &cur, kept, keep_depth, p);
-        known = 0;
-        if (cur.t0 <= PHF_R(0.0)) p[0] = ctrl[0];
-        if (cur.t1 >= PHF_R(1.0)) p[n - 1] = ctrl[n - 1];
-        lb = measure_lower(MEASURE_RECT, p, n, rc, enough, useless, cur.depth == 0 ? ctrl_box : NULL) - slack;
-        if (lb >= r) continue;                                          /* settled */
-        if (lb + PHF_R(2.0) * slack >= r || cur.depth >= max_depth || *pieces >= PHF_GEOM_MAX_PIECES)
-            return 0;                                                   /* stuck, or a limit: undecided */
-        mid = PHF_R(0.5) * (cur.t0 + cur.t1);
-        bez_halve(p, n, cur.depth < keep_depth ? kept + cur.depth * n : NULL);
-        known = 1;
-        if (point_rect_sdist(p[n - 1], rc) < r) return 0;              /* the shared point: violated */
-        stack[top].t0 = mid; stack[top].t1 = cur.t1;
-        stack[top + 1].t0 = cur.t0; stack[top + 1].t1 = mid;
-        stack[top].depth = stack[top + 1].depth = cur.depth + 1;
-        top += 2;
-    }
-    return 1;
-}
-
-static phf_status check_curve_args(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real x,
-                                   int max_depth, const phf_curve_check *out)
-{
-    phf_status st;
-    if (!out) return PHF_E_NULL;
-    if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    if (!phf_isfinite(x)) return PHF_E_NONFINITE;
-    if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH) return PHF_E_BAD_ARG;
-    return PHF_OK;
-}
-
-/* The rounding allowance of a search against rc: the larger of the curve's
- * (curve_slack) and the rectangle's own (allowance() of its coordinates). */
-static phf_real rect_allowance(const phf_rect *rc, phf_real curve_slack)
-{
-    phf_real m = phf_max(phf_max(phf_fabs(rc->xmin), phf_fabs(rc->ymin)), phf_max(phf_fabs(rc->xmax), phf_fabs(rc->ymax)));
-    return phf_max(curve_slack, ALLOWANCE_REL * phf_max(m, PHF_R(1.0)));
-}
-
-/* The rectangle's lower bound from the control points' box, minus the
- * rounding allowance s. */
-static phf_real rect_box_lower(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real *s)
-{
-    *s = rect_allowance(rc, curve_slack);
-    return box_rect_sdist_lower(b, rc) - *s;
-}
-
-/* rect_box_lower(b, rc, curve_slack) >= r, decided without the square root
- * when one gap alone suffices: the rounded sqrt(gx^2 + gy^2) is never below
- * the larger gap (sqrt(fl(g * g)) = g, and rounding is monotone). */
-static int box_dismisses(const aabb *b, const phf_rect *rc, phf_real curve_slack, phf_real r)
-{
-    phf_real gx = phf_max(phf_max(rc->xmin - b->x1, b->x0 - rc->xmax), PHF_R(0.0));
-    phf_real gy = phf_max(phf_max(rc->ymin - b->y1, b->y0 - rc->ymax), PHF_R(0.0));
-    phf_real g = phf_max(gx, gy), s = rect_allowance(rc, curve_slack);
-    if (g - s >= r) return 1;
-    if (!(g > PHF_R(0.0))) return 0;          /* the boxes meet: the bound is <= 0 - s < r */
-    return phf_sqrt(gx * gx + gy * gy) - s >= r;
-}
-
-/* Clearance (decide = 1, r) or minimum distance (decide = 0, tol) over
- * every rectangle; a rectangle whose distance to the control points' box
- * already settles it is not searched.  witnesses = 0 (a clearance verdict
- * only, for the planner's screen): the end points are measured only
- * against the rectangles the box does not dismiss, and the call returns as
- * soon as the verdict cannot be CLEAR; the verdict is the same as with
- * witnesses = 1, because a dismissed rectangle (box bound - allowance >= r)
- * is at least that far from the end points, which lie in the box, and
- * while no end point violates, the threshold of every search is r whatever
- * the other rectangles' witnesses. */
-static void curve_vs_rects(const phf_threat_map *map, const phf_vec2 *ctrl, int n, int decide, phf_real r,
-                           phf_real tol, int max_depth, int witnesses, phf_curve_check *out)
-{
-    /* open[]: one bit per rectangle the box does not dismiss (witnesses = 0). */
-    unsigned open[(PHF_MAX_OBSTACLES + 31) / 32];
-    phf_real slack = allowance(ctrl, n, NULL, 0), clear_at = decide ? r : PHF_GEOM_FAR, s, d;
-    aabb b = points_box(ctrl, n);
-    int i, n_open = 0;
-    check_init(out, PHF_GEOM_FAR);
-    /* The curve's end points first: a witness (upper bound) for every
-     * rectangle, searched or not, and often the violation itself. */
-    for (i = 0; i < map->n_rects; ++i) {
-        phf_real v0, v1;
-        if (!witnesses) {
-            if (i % 32 == 0) open[i / 32] = 0u;
-            if (box_dismisses(&b, &map->rect[i], slack, r)) continue;
-            open[i / 32] |= 1u << (i % 32);
-            ++n_open;
-        }
-        v0 = point_rect_sdist(ctrl[0], &map->rect[i]);
-        v1 = point_rect_sdist(ctrl[n - 1], &map->rect[i]);
-        if (v0 < out->upper) { out->upper = v0; out->t = PHF_R(0.0); out->rect = i; }
-        if (v1 < out->upper) { out->upper = v1; out->t = PHF_R(1.0); out->rect = i; }
-    }
-    if (decide && out->upper < r) out->verdict = PHF_VERDICT_VIOLATED;
-    if (!witnesses && (n_open == 0 || out->verdict != PHF_VERDICT_CLEAR)) return;
-    for (i = 0; i < map->n_rects; ++i) {
-        const phf_rect *rc = &map->rect[i];
-        if (!witnesses && !(open[i / 32] & (1u << (i % 32)))) continue;
-        d = rect_box_lower(&b, rc, slack, &s);
-        if (out->verdict == PHF_VERDICT_VIOLATED || d >= phf_min(clear_at, out->upper - tol)) {
-            out->lower = phf_min(out->lower, d);
-            continue;
-        }
-        if (!witnesses) {
-            /* the verdict alone: the first rectangle not proven ends the test */
-            if (!rect_search_clear(ctrl, n, &b, rc, r, max_depth, s, &out->pieces)) {
-                out->verdict = PHF_VERDICT_UNDECIDED;
-                return;
-            }
-            continue;
-        }
-        branch_and_bound(MEASURE_RECT, ctrl, n, rc, i, decide, r, tol, max_depth, s, out);
-    }
-}
-
-phf_status phf_bezier_clearance(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                int max_depth, phf_curve_check *out)
-{
-    phf_status st = check_curve_args(map, ctrl, n_ctrl, r, max_depth, out);
-    if (st != PHF_OK) return st;
-    if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    curve_vs_rects(map, ctrl, n_ctrl, 1, r, PHF_R(0.0), max_depth, 1, out);
-    return PHF_OK;
-}
-
-phf_status phf_bezier_min_distance(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real tol,
-                                   int max_depth, phf_curve_check *out)
-{
-    phf_status st = check_curve_args(map, ctrl, n_ctrl, tol, max_depth, out);
-    if (st != PHF_OK) return st;
-    if (tol < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    curve_vs_rects(map, ctrl, n_ctrl, 0, PHF_R(0.0), tol, max_depth, 1, out);
-    return PHF_OK;
-}
-
-/* The area test.  Most curves are settled by their control points alone
- * (the slack is concave): that first piece of the branch and bound is done
- * here directly, with the same results. */
-static void curve_in_area(const phf_threat_map *map, const phf_vec2 *ctrl, int n, phf_real margin, int max_depth,
-                          phf_curve_check *out)
-{
-    phf_rect area;
-    phf_real slack = allowance(ctrl, n, map->area, 4), v0 = area_slack(map, ctrl[0]), v1 = area_slack(map, ctrl[n - 1]);
-    phf_real lb = phf_min(v0, v1);
-    int i;
-    for (i = 1; i < n - 1; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
-    lb -= slack;
-    if (lb >= margin) {
-        check_init(out, v0);
-        if (v1 < v0) { out->upper = v1; out->t = PHF_R(1.0); }
-        out->lower = lb;
-        out->pieces = 1;
-        return;
-    }
-    area.xmin = map->area[0]; area.ymin = map->area[1];
-    area.xmax = map->area[2]; area.ymax = map->area[3];
-    area.type = PHF_RECT_OBSTACLE;
-    check_init(out, PHF_GEOM_FAR);
-    branch_and_bound(MEASURE_AREA, ctrl, n, &area, -1, 1, margin, PHF_R(0.0), max_depth, slack, out);
-}
-
-phf_status phf_bezier_in_area(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real margin,
-                              int max_depth, phf_curve_check *out)
-{
-    phf_status st = check_curve_args(map, ctrl, n_ctrl, margin, max_depth, out);
-    if (st != PHF_OK) return st;
-    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, out);
-    return PHF_OK;
-}
-
-int phf_bezier_surely_clear(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                            phf_real margin, int max_depth)
-{
-    phf_curve_check cc;
-    if (!map || check_ctrl(ctrl, n_ctrl) != PHF_OK || !phf_isfinite(r) || !phf_isfinite(margin) ||
-        r < PHF_R(0.0) || max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH)
-        return 0;
-    curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
-    if (cc.verdict != PHF_VERDICT_CLEAR) return 0;
-    curve_vs_rects(map, ctrl, n_ctrl, 1, r, PHF_R(0.0), max_depth, 0, &cc);
-    return cc.verdict == PHF_VERDICT_CLEAR;
-}
-
 /* ---- Graded violation -------------------------------------------------------- */
 typedef struct viol_acc {
     phf_real worst[PHF_MAX_OBSTACLES];  /* per rectangle: max(0, r - signed distance) */
@@ -805,34 +253,31 @@ typedef struct viol_acc {
     phf_real area_worst;
 } viol_acc;
 
-static void viol_begin(const phf_threat_map *map, const aabb *box, phf_real r, viol_acc *acc)
+static void viol_begin(const phf_threat_map *map, const phf_box *box, phf_real r, viol_acc *acc)
 {
     int i;
     acc->n_cand = 0;
     acc->area_worst = PHF_R(0.0);
     for (i = 0; i < map->n_rects; ++i) {
         acc->worst[i] = PHF_R(0.0);
-        if (box_rect_dist(box, &map->rect[i]) <= r) acc->cand[acc->n_cand++] = i;
+        if (phf_box_rect_dist(box, &map->rect[i]) <= r) acc->cand[acc->n_cand++] = i;
     }
 }
 
 static void viol_vertex(const phf_threat_map *map, phf_vec2 p, phf_real margin, viol_acc *acc)
 {
-    acc->area_worst = phf_max(acc->area_worst, margin - area_slack(map, p));
+    acc->area_worst = phf_max(acc->area_worst, margin - phf_area_slack(map, p));
 }
 
 static void viol_edge(const phf_threat_map *map, phf_vec2 a, phf_vec2 b, phf_real r, viol_acc *acc)
 {
-    phf_vec2 ab[2];
-    aabb e;
+    phf_box e = phf_box_of_2(a, b);
     int k;
-    ab[0] = a; ab[1] = b;
-    e = points_box(ab, 2);
     for (k = 0; k < acc->n_cand; ++k) {
         int j = acc->cand[k];
         phf_real t, pen;
-        if (!(box_rect_dist(&e, &map->rect[j]) <= r)) continue;   /* <=: at r = 0 a box that touches counts */
-        pen = r - segment_rect_sdist(a, b, &map->rect[j], &t);
+        if (!(phf_box_rect_dist(&e, &map->rect[j]) <= r)) continue;   /* <=: at r = 0 a box that touches counts */
+        pen = r - phf_geom_segment_rect_sdist(a, b, &map->rect[j], &t);
         if (pen > acc->worst[j]) acc->worst[j] = pen;
     }
 }
@@ -850,24 +295,17 @@ static void viol_end(const phf_threat_map *map, const viol_acc *acc, phf_violati
     }
 }
 
-static phf_status check_viol_nums(phf_real r, phf_real margin)
-{
-    if (!phf_isfinite(r) || !phf_isfinite(margin)) return PHF_E_NONFINITE;
-    if (r < PHF_R(0.0)) return PHF_E_BAD_ARG;
-    return PHF_OK;
-}
-
 phf_status phf_polyline_violation_trusted(const phf_threat_map *map, const phf_vec2 *pts, int n_pts, phf_real r,
                                           phf_real margin, phf_violation *out)
 {
     viol_acc acc;
-    aabb box;
+    phf_box box;
     int i;
     phf_status st;
     if (!out) return PHF_E_NULL;
-    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
-    box = points_box(pts, n_pts);
+    if ((st = phf_geom_check_viol_nums(r, margin)) != PHF_OK) return st;
+    if ((st = phf_geom_check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
+    box = phf_geom_points_box(pts, n_pts);
     viol_begin(map, &box, r, &acc);
     viol_vertex(map, pts[0], margin, &acc);
     if (n_pts == 1) viol_edge(map, pts[0], pts[0], r, &acc);
@@ -885,769 +323,4 @@ phf_status phf_polyline_violation(const phf_threat_map *map, const phf_vec2 *pts
     phf_status st = phf_threat_map_validate(map);
     if (st != PHF_OK) return st;
     return phf_polyline_violation_trusted(map, pts, n_pts, r, margin, out);
-}
-
-/* ---- Graded violation of a Bezier curve: only what can add to it --------------
- * The inscribed polyline's vertices are q_j = r(j / N), j = 0..N.  Over a
- * run of chords j0..j1 (parameter width h = (j1 - j0) / N) the arc lies
- * within h^2 / 8 max|x''| in x (and likewise in y) of the chord q_j0 q_j1
- * (the error of linear interpolation), and max|x''| <= m (m - 1) max_i
- * |x_{i+2} - 2 x_{i+1} + x_i| for degree m (x'' is a Bezier curve with
- * those coefficients).  The chords of the run join points of that arc, so
- * they lie in the same grown box (it is convex).  A rectangle whose
- * distance to the box is >= r plus the rounding allowance cannot get a
- * penetration from any chord of the run (and the area none from any
- * vertex when the box is inside with margin): the run is skipped for it.
- * Otherwise the run is halved at its middle vertex, down to single chords,
- * which are measured exactly as phf_polyline_violation does.  So the result
- * is that of every chord against every rectangle, while only the vertices
- * and chords near a rectangle are computed; the vertices are the same
- * points q_j, evaluated in power form about p0 (Horner). */
-typedef struct power_curve {
-    phf_vec2 p0;
-    phf_vec2 c[PHF_GEOM_MAX_BEZIER_POINTS];   /* c[k]: coefficient of t^k of r(t) - p0, k >= 1 */
-    int deg;
-} power_curve;
-
-/* c[k] = C(m, k) Delta^k p_0 (forward differences of the control points,
- * taken of p_i - p_0 so that they cancel no more than the differences do). */
-static void power_curve_init(const phf_vec2 *p, int n, power_curve *pc)
-{
-    phf_vec2 d[PHF_GEOM_MAX_BEZIER_POINTS];
-    phf_real binom = PHF_R(1.0);
-    int i, k, m = n - 1;
-    for (i = 0; i < n; ++i) d[i] = phf_v2_sub(p[i], p[0]);
-    pc->p0 = p[0];
-    pc->deg = m;
-    pc->c[0] = phf_v2(PHF_R(0.0), PHF_R(0.0));
-    for (k = 1; k <= m; ++k) {
-        for (i = m; i >= k; --i) d[i] = phf_v2_sub(d[i], d[i - 1]);
-        binom = binom * (phf_real)(m - k + 1) / (phf_real)k;     /* exact: small integers */
-        pc->c[k] = phf_v2_scale(d[k], binom);
-    }
-}
-
-static phf_vec2 power_eval(const power_curve *pc, phf_real t)
-{
-    phf_real x = pc->c[pc->deg].x, y = pc->c[pc->deg].y;
-    int k;
-    for (k = pc->deg - 1; k >= 1; --k) { x = x * t + pc->c[k].x; y = y * t + pc->c[k].y; }
-    return phf_v2(pc->p0.x + x * t, pc->p0.y + y * t);
-}
-
-/* Per-coordinate bound of |x''| / 8 and |y''| / 8 over [0, 1]. */
-static phf_vec2 bend_bound(const phf_vec2 *p, int n)
-{
-    phf_real bx = PHF_R(0.0), by = PHF_R(0.0), m2 = (phf_real)((n - 1) * (n - 2)) / PHF_R(8.0);
-    int i;
-    for (i = 0; i + 2 < n; ++i) {
-        bx = phf_max(bx, phf_fabs(p[i + 2].x - PHF_R(2.0) * p[i + 1].x + p[i].x));
-        by = phf_max(by, phf_fabs(p[i + 2].y - PHF_R(2.0) * p[i + 1].y + p[i].y));
-    }
-    return phf_v2(m2 * bx, m2 * by);
-}
-
-#define VIOL_WORDS ((PHF_MAX_OBSTACLES + 31) / 32)
-/* A pending run of chords: its first vertex j0 and that vertex, and the
- * candidates (bits over the candidate list) and area test it is still open
- * for.  Depth-first, left half first, so the stack holds at most one
- * pending right half per halving (log2(PHF_GEOM_MAX_SAMPLES) + 2 runs in
- * all), and a run ends where the run below it starts (the last one at the
- * curve's end): its end vertex is not stored. */
-#define VIOL_STACK 20
-PHF_STATIC_ASSERT((1L << (VIOL_STACK - 3)) >= PHF_GEOM_MAX_SAMPLES, viol_stack_holds_the_halvings);
-typedef struct viol_run {
-    int j0, area;
-    phf_vec2 a;
-    unsigned on[VIOL_WORDS];
-} viol_run;
-
-/* The violation of the inscribed polyline of n_chords chords against the
- * rectangles whose bit is set in cand_mask (bits over the map's rectangles)
- * and, when area_on, of its vertices against the area with margin; the
- * other rectangles and the area add 0. */
-static void viol_curve(const phf_threat_map *map, const phf_vec2 *ctrl, int n, int n_chords, phf_real r,
-                       phf_real margin, int area_on, const unsigned *cand_mask, phf_violation *out)
-{
-    viol_run stack[VIOL_STACK];
-    phf_real worst[PHF_MAX_OBSTACLES];   /* per candidate: max(0, r - signed distance) */
-    short cand[PHF_MAX_OBSTACLES];
-    power_curve pc;
-    phf_vec2 bend;
-    phf_real curve_slack = allowance(ctrl, n, NULL, 0), reach = r, area_floor;
-    phf_real inv_n = PHF_R(1.0) / (phf_real)n_chords;
-    int k, top = 1, n_cand = 0;
-    out->rect_worst = PHF_R(0.0);
-    out->rect_total = PHF_R(0.0);
-    out->rect = -1;
-    out->area_worst = PHF_R(0.0);
-    for (k = 0; k < map->n_rects; ++k)
-        if (cand_mask[k / 32] & (1u << (k % 32))) {
-            /* r plus the largest rounding allowance: a box that far from a
-             * rectangle holds only points whose computed distance is >= r. */
-            reach = phf_max(reach, r + rect_allowance(&map->rect[k], curve_slack));
-            worst[n_cand] = PHF_R(0.0);
-            cand[n_cand++] = (short)k;
-        }
-    if (n_cand == 0 && !area_on) return;
-    reach *= reach;
-    area_floor = margin + allowance(ctrl, n, map->area, 4);
-    power_curve_init(ctrl, n, &pc);
-    bend = bend_bound(ctrl, n);
-    memset(stack[0].on, 0, sizeof stack[0].on);
-    for (k = 0; k < n_cand; ++k) stack[0].on[k / 32] |= 1u << (k % 32);
-    stack[0].j0 = 0; stack[0].area = area_on; stack[0].a = ctrl[0];
-    while (top > 0) {
-        viol_run run = stack[--top];
-        int j1 = top > 0 ? stack[top - 1].j0 : n_chords, leaf = j1 - run.j0 == 1, open = 0;
-        phf_vec2 b = top > 0 ? stack[top - 1].a : ctrl[n - 1];
-        phf_real h = (phf_real)(j1 - run.j0) * inv_n, gx, gy;
-        aabb box;
-        box.x0 = phf_min(run.a.x, b.x); box.x1 = phf_max(run.a.x, b.x);
-        box.y0 = phf_min(run.a.y, b.y); box.y1 = phf_max(run.a.y, b.y);
-        if (!leaf) {
-            /* a single chord is measured itself; a longer run holds the arc */
-            phf_real ex = bend.x * h * h, ey = bend.y * h * h;
-            box.x0 -= ex; box.x1 += ex; box.y0 -= ey; box.y1 += ey;
-        }
-        for (k = 0; k < n_cand; ++k) {
-            const phf_rect *rc;
-            if (!(run.on[k / 32] & (1u << (k % 32)))) continue;
-            rc = &map->rect[cand[k]];
-            gx = phf_max(phf_max(rc->xmin - box.x1, box.x0 - rc->xmax), PHF_R(0.0));
-            gy = phf_max(phf_max(rc->ymin - box.y1, box.y0 - rc->ymax), PHF_R(0.0));
-            if (gx * gx + gy * gy >= reach) { run.on[k / 32] &= ~(1u << (k % 32)); continue; }
-            open = 1;
-            if (leaf) {
-                phf_real t, pen = r - segment_rect_sdist(run.a, b, rc, &t);
-                if (pen > worst[k]) worst[k] = pen;
-            }
-        }
-        if (run.area) {
-            phf_real lb = phf_min(phf_min(box.x0 - map->area[0], map->area[2] - box.x1),
-                                  phf_min(box.y0 - map->area[1], map->area[3] - box.y1));
-            if (lb >= area_floor) run.area = 0;
-            else if (leaf)
-                out->area_worst = phf_max(out->area_worst,
-                                          phf_max(margin - area_slack(map, run.a), margin - area_slack(map, b)));
-            else open = 1;
-        }
-        if (leaf || !open) continue;
-        /* right half [jm, j1] in this run's place, then the left half [j0, jm] */
-        stack[top] = run;
-        stack[top].j0 = run.j0 + (j1 - run.j0) / 2;
-        stack[top].a = power_eval(&pc, (phf_real)stack[top].j0 / (phf_real)n_chords);
-        stack[top + 1] = run;
-        top += 2;
-    }
-    /* As viol_end sums (rectangles in index order; the others add 0). */
-    for (k = 0; k < n_cand; ++k) {
-        out->rect_total += worst[k];
-        if (worst[k] > out->rect_worst) { out->rect_worst = worst[k]; out->rect = cand[k]; }
-    }
-}
-
-phf_status phf_bezier_violation_trusted(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                        phf_real margin, int n_chords, phf_violation *out)
-{
-    unsigned cand[VIOL_WORDS];
-    aabb box;
-    phf_real lb;
-    int i;
-    phf_status st;
-    if (!out) return PHF_E_NULL;
-    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    if (n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
-    box = points_box(ctrl, n_ctrl);
-    /* viol_begin's candidates */
-    memset(cand, 0, sizeof cand);
-    for (i = 0; i < map->n_rects; ++i)
-        if (box_rect_dist(&box, &map->rect[i]) <= r) cand[i / 32] |= 1u << (i % 32);
-    /* The area slack is concave: the control points bound it over the curve. */
-    lb = area_slack(map, ctrl[0]);
-    for (i = 1; i < n_ctrl; ++i) lb = phf_min(lb, area_slack(map, ctrl[i]));
-    viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, lb - allowance(ctrl, n_ctrl, map->area, 4) < margin, cand, out);
-    return PHF_OK;
-}
-
-phf_status phf_bezier_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                phf_real margin, int n_chords, phf_violation *out)
-{
-    phf_status st;
-    if (!out) return PHF_E_NULL;
-    if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
-    return phf_bezier_violation_trusted(map, ctrl, n_ctrl, r, margin, n_chords, out);
-}
-
-/* The planner's clearance term (phf_internal_geom.h): the screen's
- * verdicts, rectangle by rectangle, then the graded violation against the
- * rectangles it could not prove clear.  Each rectangle is decided as
- * curve_vs_rects decides it (box first, then the end points, then the
- * branch and bound), and the searches share one work budget in index
- * order, so that when no rectangle fails the run is the screen's own.
- * The caller's region leaves out only rectangles that the box test would
- * dismiss, and its in_area only the curves that curve_in_area passes at
- * once: neither changes a verdict or the budget.  The frame stays small
- * (the branch and bound below it is large). */
-phf_status phf_bezier_screened_violation(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl, phf_real r,
-                                         phf_real margin, int max_depth, int n_chords, const phf_curve_region *reg,
-                                         int *clear, phf_violation *out)
-{
-    unsigned cand[VIOL_WORDS];
-    phf_curve_check cc;
-    phf_real slack, mag;
-    aabb b;
-    const short *near = NULL;
-    int i, k, pieces = 0, area_on = 0, any = 0, n_near = 0;
-    phf_status st;
-    if (!clear || !out) return PHF_E_NULL;
-    *clear = 0;
-    if (!map) return PHF_E_NULL;
-    if ((st = check_viol_nums(r, margin)) != PHF_OK) return st;
-    if ((st = ctrl_box(ctrl, n_ctrl, &b, &mag)) != PHF_OK) return st;
-    if (max_depth < 0 || max_depth > PHF_GEOM_MAX_DEPTH || n_chords < 1 || n_chords > PHF_GEOM_MAX_SAMPLES ||
-        (reg && (reg->n_near < 0 || reg->n_near > map->n_rects)))
-        return PHF_E_BAD_ARG;
-    /* Control points inside the region: its list and area verdict hold. */
-    if (reg && !(b.x0 < reg->lo.x) && !(b.y0 < reg->lo.y) && !(b.x1 > reg->hi.x) && !(b.y1 > reg->hi.y)) {
-        near = reg->near;
-        n_near = reg->n_near;
-    } else {
-        reg = NULL;
-    }
-    if (!reg || !reg->in_area) {
-        /* curve_in_area's first test from the box: the least slack of the
-         * control points is that of the box's sides (rounding is
-         * monotone), its allowance the points' and the area's magnitude. */
-        phf_real lb = phf_min(phf_min(b.x0 - map->area[0], map->area[2] - b.x1),
-                              phf_min(b.y0 - map->area[1], map->area[3] - b.y1));
-        phf_real area_mag = phf_max(phf_max(mag, phf_max(phf_fabs(map->area[0]), phf_fabs(map->area[1]))),
-                                    phf_max(phf_fabs(map->area[2]), phf_fabs(map->area[3])));
-        if (!(lb - ALLOWANCE_REL * area_mag >= margin)) {
-            curve_in_area(map, ctrl, n_ctrl, margin, max_depth, &cc);
-            area_on = cc.verdict != PHF_VERDICT_CLEAR;
-        }
-    }
-    memset(cand, 0, sizeof cand);
-    slack = ALLOWANCE_REL * mag;                        /* allowance(ctrl, n_ctrl, NULL, 0) */
-    for (k = 0; k < (near ? n_near : map->n_rects); ++k) {
-        const phf_rect *rc;
-        i = near ? near[k] : k;
-        rc = &map->rect[i];
-        if (box_dismisses(&b, rc, slack, r)) continue;
-        if (!(point_rect_sdist(ctrl[0], rc) < r) && !(point_rect_sdist(ctrl[n_ctrl - 1], rc) < r) &&
-            rect_search_clear(ctrl, n_ctrl, &b, rc, r, max_depth, rect_allowance(rc, slack), &pieces))
-            continue;
-        cand[i / 32] |= 1u << (i % 32);
-        any = 1;
-    }
-    *clear = !area_on && !any;
-    if (*clear) {
-        out->rect_worst = out->rect_total = out->area_worst = PHF_R(0.0);
-        out->rect = -1;
-        return PHF_OK;
-    }
-    viol_curve(map, ctrl, n_ctrl, n_chords, r, margin, area_on, cand, out);
-    return PHF_OK;
-}
-
-/* ---- Radar cost: straight segments in closed form ------------------------------
- * With h the distance of the line to the centre and u the coordinate along
- * it (0 at the foot of the perpendicular), the integrand is 1/(h^2+u^2)^2.
- *   F(v) = int_0^v = v/(2h^2(h^2+v^2)) + atan(v/h)/(2h^3)      (h > 0)
- *   G(u) = int_u^inf = (atan2(h, u) - h u/(h^2+u^2)) / (2h^3)   (u >= 0)
- * G cancels catastrophically when h << u, so there it is summed from its
- * series G(u) = u^-3 sum_{k>=1} (-1)^(k+1) k/(2k+1) (h/u)^(2k-2), which is
- * also right for h = 0.  With h/u <= 1/4, 16 terms reach double precision. */
-#define G_SERIES_TERMS 16
-static const phf_real g_series[G_SERIES_TERMS] = {
-    PHF_R(1.0) / PHF_R(3.0),   -PHF_R(2.0) / PHF_R(5.0),  PHF_R(3.0) / PHF_R(7.0),
-    -PHF_R(4.0) / PHF_R(9.0),  PHF_R(5.0) / PHF_R(11.0),  -PHF_R(6.0) / PHF_R(13.0),
-    PHF_R(7.0) / PHF_R(15.0),  -PHF_R(8.0) / PHF_R(17.0), PHF_R(9.0) / PHF_R(19.0),
-    -PHF_R(10.0) / PHF_R(21.0), PHF_R(11.0) / PHF_R(23.0), -PHF_R(12.0) / PHF_R(25.0),
-    PHF_R(13.0) / PHF_R(27.0), -PHF_R(14.0) / PHF_R(29.0), PHF_R(15.0) / PHF_R(31.0),
-    -PHF_R(16.0) / PHF_R(33.0)
-};
-
-static phf_real kernel_tail(phf_real h, phf_real u)
-{
-    if (h <= PHF_R(0.25) * u) {
-        phf_real x = h / u, y = x * x, s = g_series[G_SERIES_TERMS - 1];
-        int k;
-        for (k = G_SERIES_TERMS - 2; k >= 0; --k) s = s * y + g_series[k];
-        return s / (u * u * u);
-    }
-    return (phf_atan2(h, u) - h * u / (h * h + u * u)) / (PHF_R(2.0) * h * h * h);
-}
-
-static phf_real kernel_head(phf_real h, phf_real v)
-{
-    return v / (PHF_R(2.0) * h * h * (h * h + v * v)) + phf_atan2(v, h) / (PHF_R(2.0) * h * h * h);
-}
-
-/* int_lo^hi du / (h^2 + u^2)^2, lo <= hi; h > 0 when the range holds 0. */
-static phf_real kernel_integral(phf_real h, phf_real lo, phf_real hi)
-{
-    if (!(lo < hi)) return PHF_R(0.0);
-    if (hi <= PHF_R(0.0)) { phf_real s = lo; lo = -hi; hi = -s; }
-    if (lo >= PHF_R(0.0)) return kernel_tail(h, lo) - kernel_tail(h, hi);
-    return kernel_head(h, -lo) + kernel_head(h, hi);
-}
-
-/* int over [lo, hi] of 1 / max(h^2 + u^2, d_min^2)^2 du. */
-static phf_real clamped_integral(phf_real h, phf_real lo, phf_real hi, phf_real d_min)
-{
-    phf_real a, inner, dm4;
-    if (!(lo < hi)) return PHF_R(0.0);
-    if (h >= d_min) return kernel_integral(h, lo, hi);
-    a = phf_sqrt((d_min - h) * (d_min + h));
-    dm4 = d_min * d_min * d_min * d_min;
-    inner = phf_max(phf_min(hi, a) - phf_max(lo, -a), PHF_R(0.0)) / dm4;
-    return inner + kernel_integral(h, lo, phf_min(hi, -a)) + kernel_integral(h, phf_max(lo, a), hi);
-}
-
-static phf_real radar_segment(const phf_radar *rad, phf_vec2 a, phf_vec2 b, phf_real d_min)
-{
-    phf_vec2 d = phf_v2_sub(b, a), w = phf_v2_sub(a, rad->center), e;
-    phf_real len = phf_v2_norm(d), u0, h, rho, R = rad->radius;
-    if (!(len > PHF_R(0.0))) return PHF_R(0.0);
-    e = phf_v2_scale(d, PHF_R(1.0) / len);
-    u0 = phf_v2_dot(w, e);
-    h = phf_fabs(phf_v2_cross(w, e));
-    if (h >= R) return PHF_R(0.0);
-    rho = phf_sqrt((R - h) * (R + h));
-    return clamped_integral(h, phf_max(u0, -rho), phf_min(u0 + len, rho), d_min);
-}
-
-static phf_status check_radar_args(const phf_radar *radar, phf_real d_min, const phf_real *cost)
-{
-    phf_status st;
-    if (!cost) return PHF_E_NULL;
-    if ((st = check_radar(radar)) != PHF_OK) return st;
-    if (!phf_isfinite(d_min)) return PHF_E_NONFINITE;
-    if (!(d_min >= PHF_RADAR_MIN_D_MIN)) return PHF_E_BAD_ARG;   /* d_min^4 stays a normal double */
-    return PHF_OK;
-}
-
-phf_status phf_radar_cost_segment(const phf_radar *radar, phf_vec2 a, phf_vec2 b, phf_real d_min,
-                                  phf_real *cost)
-{
-    phf_status st = check_radar_args(radar, d_min, cost);
-    if (st != PHF_OK) return st;
-    if (!phf_v2_isfinite(a) || !phf_v2_isfinite(b)) return PHF_E_NONFINITE;
-    *cost = radar_segment(radar, a, b, d_min);
-    return PHF_OK;
-}
-
-/* ---- Radar cost: curves ------------------------------------------------------------
- * The integrand |r'(t)| / max(d(t), d_min)^4, d = |r(t) - c|, is analytic
- * except where it jumps (the disc's edge), where it has a kink (the d_min
- * circle), and near its complex singularities: the zeros of d^2, at about
- * d / sqrt(|r'|^2 + d |r''|) from a real t (the peak at a closest
- * approach), and those of |r'|^2, at about |r'| / sqrt(|r''|^2 + |r'| |r'''|)
- * (a slow point, a near-cusp).  So: the crossings of both circles are found
- * first, by subdivision of the curve (none is missed unless the curve meets
- * a circle within 2^-RADAR_CROSS_DEPTH of the parameter range without
- * crossing it, or the piece budget runs out), and split the parameter
- * range into parts of one kind (outside the disc: nothing; inside the d_min
- * circle: |r'| / d_min^4; between: |r'| / d^4).  Each part gets its share
- * of the base panels, and every panel [a, b], w = b - a, is then halved
- * until, with V, A, J the largest |r'|, |r''|, |r'''| and d_lo (at least
- * d_min between the circles), s_lo the least d and |r'| that the hulls of
- * the panel's own control points allow,
- *   w sqrt(V^2 + d_lo A) <= grade d_lo   and   w sqrt(A^2 + s_lo J) <= grade s_lo:
- * the singularities then lie at least 2 / grade half-widths from the panel,
- * where 8-point Gauss-Legendre converges like (grade / 4)^16, and the
- * panels grade geometrically towards a closest approach or a slow point
- * wherever it is.  grade = 8 / n_panels.  The bounds come from the control
- * points of r - c, r', r'' and r''' restricted to the panel (not from
- * differences of the restricted points of r, which cancel on short
- * panels). */
-
-/* 8-point Gauss-Legendre on [-1, 1] (Abramowitz & Stegun 25.4.30). */
-static const phf_real gl_x[PHF_RADAR_GL_NODES / 2] = {
-    PHF_R(0.1834346424956498049394761), PHF_R(0.5255324099163289858177390),
-    PHF_R(0.7966664774136267395915539), PHF_R(0.9602898564975362316835609)
-};
-static const phf_real gl_w[PHF_RADAR_GL_NODES / 2] = {
-    PHF_R(0.3626837833783619829651504), PHF_R(0.3137066458778872873379622),
-    PHF_R(0.2223810344533744705443560), PHF_R(0.1012285362903762591525314)
-};
-
-/* Deepest subdivision of the crossing search and of a base panel, the most
- * pieces the crossing search examines per circle, the most panels one call
- * integrates (then refinement stops: bounded work), bisection steps. */
-#define RADAR_CROSS_DEPTH 50
-#define RADAR_PANEL_DEPTH 50
-#define RADAR_CROSS_PIECES 4096
-#define RADAR_PANEL_BUDGET 8192
-#define RADAR_BISECTIONS 64
-/* A curve of degree <= 7 crosses a circle at most 14 times. */
-#define RADAR_MAX_CROSSINGS (2 * PHF_GEOM_MAX_BEZIER_POINTS)
-/* grade = RADAR_GRADE_PANELS / n_panels: 1/2 at the default 16 panels. */
-#define RADAR_GRADE_PANELS PHF_R(8.0)
-
-typedef struct radar_curve {
-    /* deriv[k]: the control points of the k-th derivative (n - k of them),
-     * deriv[0] those of r(t) - c, km */
-    phf_vec2 deriv[4][PHF_GEOM_MAX_BEZIER_POINTS];
-    int n;
-    phf_real d_min, dmin2, grade;
-} radar_curve;
-
-/* d(t). */
-static phf_real rc_dist(const radar_curve *rc, phf_real t)
-{
-    return phf_v2_norm(bez_eval_d(rc->deriv[0], rc->n, t, NULL));
-}
-
-static phf_real rc_integrand(const radar_curve *rc, phf_real t)
-{
-    phf_vec2 dp, p = bez_eval_d(rc->deriv[0], rc->n, t, &dp);
-    phf_real d2 = phf_max(p.x * p.x + p.y * p.y, rc->dmin2);
-    return phf_v2_norm(dp) / (d2 * d2);
-}
-
-static phf_real rc_gauss(const radar_curve *rc, phf_real a, phf_real b)
-{
-    phf_real mid = PHF_R(0.5) * (a + b), half = PHF_R(0.5) * (b - a), s = PHF_R(0.0);
-    int k;
-    for (k = 0; k < PHF_RADAR_GL_NODES / 2; ++k)
-        s += gl_w[k] * (rc_integrand(rc, mid - half * gl_x[k]) + rc_integrand(rc, mid + half * gl_x[k]));
-    return half * s;
-}
-
-/* The t in (lo, hi) where d crosses rho, given (d(lo) <= rho) == in_lo != (d(hi) <= rho). */
-static phf_real rc_bisect(const radar_curve *rc, phf_real lo, phf_real hi, phf_real rho, int in_lo)
-{
-    int k;
-    for (k = 0; k < RADAR_BISECTIONS; ++k) {
-        phf_real mid = PHF_R(0.5) * (lo + hi);
-        if (!(mid > lo && mid < hi)) break;
-        if ((!(rc_dist(rc, mid) > rho)) == in_lo) lo = mid; else hi = mid;
-    }
-    return PHF_R(0.5) * (lo + hi);
-}
-
-/* Lower bound over the hull of p[0 .. n-1] of x.e, e the direction of
- * p[0] + p[n-1] (a bound on |x| over the hull where it is > 0). */
-static phf_real hull_lower(const phf_vec2 *p, int n)
-{
-    phf_vec2 e = phf_v2_add(p[0], p[n - 1]);
-    phf_real len = phf_v2_norm(e), lo;
-    int i;
-    if (!(len > PHF_R(0.0))) return PHF_R(0.0);
-    lo = phf_v2_dot(p[0], e) / len;
-    for (i = 1; i < n; ++i) lo = phf_min(lo, phf_v2_dot(p[i], e) / len);
-    return lo;
-}
-
-/* The largest |p_i|: a bound on |x| over the hull. */
-static phf_real max_norm(const phf_vec2 *p, int n)
-{
-    phf_real big = PHF_R(0.0);
-    int i;
-    for (i = 0; i < n; ++i) big = phf_max(big, phf_v2_norm(p[i]));
-    return big;
-}
-
-/* The crossings of the circle d = rho, in increasing order, into tc[]; the
- * number is returned.  A piece is dismissed when the hull of its control
- * points lies outside the circle (hull_lower) or inside it (max_norm); a piece on
- * which d is monotone (every P_i.(P_j+1 - P_j) of one sign: the bilinear
- * form's extremes over the two hulls are at their vertices) crosses at most
- * once, where its ends' sides differ; any other piece is halved. */
-static int rc_crossings(const radar_curve *rc, phf_real rho, phf_real *tc)
-{
-    /* Pieces are taken left to right: the stack holds the right ends still
-     * to reach (and their depths); a piece starts where the last ended. */
-    phf_real ends[RADAR_CROSS_DEPTH + 2], a = PHF_R(0.0);
-    unsigned char depths[RADAR_CROSS_DEPTH + 2];
-    int top = 1, nc = 0, pieces = 0, cls = !(rc_dist(rc, PHF_R(0.0)) > rho), n = rc->n;
-    ends[0] = PHF_R(1.0);
-    depths[0] = 0;
-    while (top > 0) {
-        phf_real b = ends[top - 1], m = PHF_R(0.5) * (a + b), mn, mx;
-        phf_vec2 P[PHF_GEOM_MAX_BEZIER_POINTS];
-        int depth = depths[top - 1], i, j, in_a, in_b;
-        --top;
-        ++pieces;
-        bez_restrict(rc->deriv[0], n, a, b, P);
-        if (hull_lower(P, n) > rho || max_norm(P, n) < rho) {        /* wholly outside or inside */
-            a = b;
-            continue;
-        }
-        mn = mx = phf_v2_dot(P[0], phf_v2_sub(P[1], P[0]));
-        for (i = 0; i < n; ++i)
-            for (j = 0; j + 1 < n; ++j) {
-                phf_real v = phf_v2_dot(P[i], phf_v2_sub(P[j + 1], P[j]));
-                mn = phf_min(mn, v);
-                mx = phf_max(mx, v);
-            }
-        if (!(mn > PHF_R(0.0) || mx < PHF_R(0.0)) && depth < RADAR_CROSS_DEPTH &&
-            pieces + top < RADAR_CROSS_PIECES && m > a && m < b) {
-            ends[top] = b; ends[top + 1] = m;
-            depths[top] = depths[top + 1] = (unsigned char)(depth + 1);
-            top += 2;
-            continue;
-        }
-        /* Monotone (or the limits reached: an odd number of crossings
-         * where the sides differ, counted as one; a graze otherwise). */
-        in_a = !(rc_dist(rc, a) > rho);
-        in_b = !(rc_dist(rc, b) > rho);
-        if (in_a != in_b && in_b != cls && nc < RADAR_MAX_CROSSINGS) {
-            tc[nc++] = rc_bisect(rc, a, b, rho, in_a);
-            cls = in_b;
-        }
-        a = b;
-    }
-    return nc;
-}
-
-/* The control points of derivative k (k = 0 .. 3, n - k >= 1 of them) over
- * [a, b], in units of the curve parameter t: restricted from the whole
- * curve's (so no differences of nearby points are taken). */
-static int rc_restrict(const radar_curve *rc, int k, phf_real a, phf_real b, phf_vec2 *out)
-{
-    int m = rc->n - k;
-    if (m <= 0) return 0;
-    if (m == 1) out[0] = rc->deriv[k][0];
-    else bez_restrict(rc->deriv[k], m, a, b, out);
-    return m;
-}
-
-/* A panel [a, b] short against the local scales (see above): the hulls of
- * its own control points of r, r', r'', r''' give d_lo, s_lo and the
- * bounds of |r'|, |r''|, |r'''| on it; clamp: inside the d_min circle,
- * where only |r'| matters. */
-static int rc_fine(const radar_curve *rc, phf_real a, phf_real b, int clamp)
-{
-    phf_vec2 P[PHF_GEOM_MAX_BEZIER_POINTS];
-    phf_real w = b - a, v, acc, jerk;
-    int m;
-    m = rc_restrict(rc, 2, a, b, P);
-    acc = max_norm(P, m);
-    m = rc_restrict(rc, 3, a, b, P);
-    jerk = max_norm(P, m);
-    m = rc_restrict(rc, 1, a, b, P);
-    v = max_norm(P, m);
-    if (acc > PHF_R(0.0)) {
-        phf_real sl = hull_lower(P, m);
-        if (!(sl > PHF_R(0.0)) || w * phf_sqrt(acc * acc + sl * jerk) > rc->grade * sl) return 0;
-    }
-    if (!clamp) {
-        phf_real dl;
-        m = rc_restrict(rc, 0, a, b, P);
-        dl = phf_max(hull_lower(P, m), rc->d_min);
-        if (w * phf_sqrt(v * v + dl * acc) > rc->grade * dl) return 0;
-    }
-    return 1;
-}
-
-/* The integral over the part [t0, t1] in `panels` base panels, each halved
- * (left to right: the stack holds the right ends still to reach) until it
- * is fine, to RADAR_PANEL_DEPTH halvings and while *budget lasts. */
-static phf_real rc_part(const radar_curve *rc, phf_real t0, phf_real t1, int panels, int clamp, int *budget)
-{
-    phf_real ends[RADAR_PANEL_DEPTH + 1], sum = PHF_R(0.0), width = (t1 - t0) / (phf_real)panels;
-    int p;
-    for (p = 0; p < panels; ++p) {
-        phf_real cur = t0 + width * (phf_real)p;
-        int top = 1;
-        ends[0] = p == panels - 1 ? t1 : cur + width;
-        while (top > 0) {
-            phf_real e = ends[top - 1], m = PHF_R(0.5) * (cur + e);
-            if (top <= RADAR_PANEL_DEPTH && *budget > 0 && m > cur && m < e && !rc_fine(rc, cur, e, clamp)) {
-                ends[top++] = m;
-                continue;
-            }
-            sum += rc_gauss(rc, cur, e);
-            if (*budget > 0) --*budget;
-            cur = e;
-            --top;
-        }
-    }
-    return sum;
-}
-
-static void rc_init(radar_curve *rc, const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min,
-                    int n_panels)
-{
-    int j, k;
-    rc->n = n;
-    for (k = 0; k < n; ++k) rc->deriv[0][k] = phf_v2_sub(ctrl[k], rad->center);
-    for (j = 1; j < 4; ++j)
-        for (k = 0; k + j < n; ++k)
-            rc->deriv[j][k] = phf_v2_scale(phf_v2_sub(rc->deriv[j - 1][k + 1], rc->deriv[j - 1][k]),
-                                           (phf_real)(n - j));
-    rc->d_min = d_min;
-    rc->dmin2 = d_min * d_min;
-    rc->grade = RADAR_GRADE_PANELS / (phf_real)n_panels;
-}
-
-/* The cost of the curve for one radar (see above): n_panels base panels
- * shared among the parts inside the disc by their parameter length (at
- * least one each). */
-static phf_real radar_bezier(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min, int n_panels)
-{
-    phf_real tr[RADAR_MAX_CROSSINGS], td[RADAR_MAX_CROSSINGS], brk[2 * RADAR_MAX_CROSSINGS + 2];
-    unsigned char kind[2 * RADAR_MAX_CROSSINGS + 1];
-    radar_curve rc;
-    phf_real sum = PHF_R(0.0), inside_len = PHF_R(0.0), R = rad->radius, rho_in = phf_min(d_min, rad->radius);
-    int nr, nd, i = 0, j = 0, nb = 0, k, budget = RADAR_PANEL_BUDGET;
-    aabb box = points_box(ctrl, n);
-    phf_real gx = outside_gap(rad->center.x, box.x0, box.x1), gy = outside_gap(rad->center.y, box.y0, box.y1);
-    if (gx * gx + gy * gy > R * R) return PHF_R(0.0);     /* the hull misses the disc */
-    rc_init(&rc, rad, ctrl, n, d_min, n_panels);
-    if (!(max_norm(rc.deriv[1], n - 1) > PHF_R(0.0))) return PHF_R(0.0);   /* a point: no length */
-    nr = rc_crossings(&rc, R, tr);
-    nd = rho_in < R ? rc_crossings(&rc, rho_in, td) : 0;
-    /* Merge the two sorted lists into the parts [brk[k], brk[k + 1]]. */
-    brk[nb++] = PHF_R(0.0);
-    while (i < nr || j < nd) brk[nb++] = (j >= nd || (i < nr && tr[i] < td[j])) ? tr[i++] : td[j++];
-    brk[nb] = PHF_R(1.0);
-    for (k = 0; k < nb; ++k) {
-        phf_real d = rc_dist(&rc, PHF_R(0.5) * (brk[k] + brk[k + 1]));
-        kind[k] = (unsigned char)(d > R ? 0 : (d > rho_in ? 1 : 2));   /* outside, between, inside d_min */
-        if (kind[k] && brk[k + 1] > brk[k]) inside_len += brk[k + 1] - brk[k];
-    }
-    for (k = 0; k < nb; ++k) {
-        phf_real len = brk[k + 1] - brk[k];
-        int panels;
-        if (!kind[k] || !(len > PHF_R(0.0))) continue;
-        panels = (int)phf_floor((phf_real)n_panels * len / inside_len + PHF_R(0.5));
-        panels = panels < 1 ? 1 : panels;
-        sum += rc_part(&rc, brk[k], brk[k + 1], panels, kind[k] == 2, &budget);
-    }
-    return sum;
-}
-
-/* The paper's rule on a curve: midpoints in t, each weighing |r'| / N_p. */
-static phf_real radar_bezier_sampled(const phf_radar *rad, const phf_vec2 *ctrl, int n, phf_real d_min, int n_p)
-{
-    phf_real sum = PHF_R(0.0), R2 = rad->radius * rad->radius, dmin2 = d_min * d_min;
-    int i;
-    for (i = 0; i < n_p; ++i) {
-        phf_vec2 dp, p = bez_eval_d(ctrl, n, ((phf_real)i + PHF_R(0.5)) / (phf_real)n_p, &dp);
-        phf_real dx = p.x - rad->center.x, dy = p.y - rad->center.y, d2 = dx * dx + dy * dy;
-        if (d2 <= R2) {
-            d2 = phf_max(d2, dmin2);
-            sum += phf_v2_norm(dp) / (d2 * d2);
-        }
-    }
-    return sum / (phf_real)n_p;
-}
-
-phf_status phf_radar_cost_bezier(const phf_radar *radar, const phf_vec2 *ctrl, int n_ctrl, phf_real d_min,
-                                 int n_panels, phf_real *cost)
-{
-    phf_status st = check_radar_args(radar, d_min, cost);
-    if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    if (n_panels < 1 || n_panels > PHF_RADAR_MAX_PANELS) return PHF_E_BAD_ARG;
-    *cost = radar_bezier(radar, ctrl, n_ctrl, d_min, n_panels);
-    return PHF_OK;
-}
-
-phf_status phf_radar_cost_bezier_sampled(const phf_radar *radar, const phf_vec2 *ctrl, int n_ctrl,
-                                         phf_real d_min, int n_p, phf_real *cost)
-{
-    phf_status st = check_radar_args(radar, d_min, cost);
-    if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    if (n_p < 1 || n_p > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
-    *cost = radar_bezier_sampled(radar, ctrl, n_ctrl, d_min, n_p);
-    return PHF_OK;
-}
-
-/* ---- Radar cost over a map ------------------------------------------------------------ */
-static int disc_meets_box(const phf_radar *rad, const aabb *box)
-{
-    phf_real gx = outside_gap(rad->center.x, box->x0, box->x1);
-    phf_real gy = outside_gap(rad->center.y, box->y0, box->y1);
-    return gx * gx + gy * gy <= rad->radius * rad->radius;
-}
-
-/* The paper's rule on a polyline: n_p points at (i + 1/2) L / n_p of arc length. */
-static phf_real radar_polyline_sampled(const phf_radar *rad, const phf_vec2 *pts, int n_pts, phf_real total,
-                                       phf_real d_min, int n_p)
-{
-    phf_real step = total / (phf_real)n_p, cum = PHF_R(0.0), sum = PHF_R(0.0);
-    phf_real R2 = rad->radius * rad->radius, dmin2 = d_min * d_min;
-    int seg = 0, i;
-    phf_real len = phf_v2_norm(phf_v2_sub(pts[1], pts[0]));
-    for (i = 0; i < n_p; ++i) {
-        phf_real s = ((phf_real)i + PHF_R(0.5)) * step, u, dx, dy, d2;
-        phf_vec2 p;
-        while (s > cum + len && seg < n_pts - 2) {
-            cum += len;
-            ++seg;
-            len = phf_v2_norm(phf_v2_sub(pts[seg + 1], pts[seg]));
-        }
-        u = len > PHF_R(0.0) ? phf_clamp((s - cum) / len, PHF_R(0.0), PHF_R(1.0)) : PHF_R(0.0);
-        p = phf_v2_add(pts[seg], phf_v2_scale(phf_v2_sub(pts[seg + 1], pts[seg]), u));
-        dx = p.x - rad->center.x; dy = p.y - rad->center.y; d2 = dx * dx + dy * dy;
-        if (d2 <= R2) {
-            d2 = phf_max(d2, dmin2);
-            sum += step / (d2 * d2);
-        }
-    }
-    return sum;
-}
-
-static phf_status check_map_radar_args(const phf_threat_map *map, phf_real d_min, int n_p, const phf_real *cost)
-{
-    phf_status st;
-    if (!cost) return PHF_E_NULL;
-    if ((st = phf_threat_map_validate(map)) != PHF_OK) return st;
-    if (!phf_isfinite(d_min)) return PHF_E_NONFINITE;
-    if (!(d_min >= PHF_RADAR_MIN_D_MIN) || n_p < 0 || n_p > PHF_GEOM_MAX_SAMPLES) return PHF_E_BAD_ARG;
-    return PHF_OK;
-}
-
-phf_status phf_map_radar_cost_polyline(const phf_threat_map *map, const phf_vec2 *pts, int n_pts,
-                                       phf_real d_min, int n_p, phf_real *cost)
-{
-    aabb box;
-    phf_real total = PHF_R(0.0), sum = PHF_R(0.0);
-    int i, j;
-    phf_status st = check_map_radar_args(map, d_min, n_p, cost);
-    if (st != PHF_OK) return st;
-    if ((st = check_points(pts, n_pts, 1, 0x7fffffff)) != PHF_OK) return st;
-    *cost = PHF_R(0.0);
-    if (n_pts < 2) return PHF_OK;
-    box = points_box(pts, n_pts);
-    for (i = 1; i < n_pts; ++i) total += phf_v2_norm(phf_v2_sub(pts[i], pts[i - 1]));
-    for (j = 0; j < map->n_radars; ++j) {
-        const phf_radar *rad = &map->radar[j];
-        if (!disc_meets_box(rad, &box)) continue;
-        if (n_p > 0) {
-            if (total > PHF_R(0.0)) sum += radar_polyline_sampled(rad, pts, n_pts, total, d_min, n_p);
-        } else {
-            for (i = 1; i < n_pts; ++i) sum += radar_segment(rad, pts[i - 1], pts[i], d_min);
-        }
-    }
-    *cost = sum;
-    return PHF_OK;
-}
-
-phf_status phf_map_radar_cost_bezier(const phf_threat_map *map, const phf_vec2 *ctrl, int n_ctrl,
-                                     phf_real d_min, int n_p, phf_real *cost)
-{
-    aabb box;
-    phf_real sum = PHF_R(0.0);
-    int j;
-    phf_status st = check_map_radar_args(map, d_min, n_p, cost);
-    if (st != PHF_OK) return st;
-    if ((st = check_ctrl(ctrl, n_ctrl)) != PHF_OK) return st;
-    box = points_box(ctrl, n_ctrl);
-    for (j = 0; j < map->n_radars; ++j) {
-        const phf_radar *rad = &map->radar[j];
-        if (!disc_meets_box(rad, &box)) continue;
-        sum += n_p > 0 ? radar_bezier_sampled(rad, ctrl, n_ctrl, d_min, n_p)
-                       : radar_bezier(rad, ctrl, n_ctrl, d_min, PHF_RADAR_DEFAULT_PANELS);
-    }
-    *cost = sum;
-    return PHF_OK;
 }
